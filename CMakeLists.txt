@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(aerobat VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Aerodynamics and nonlinear control toolkit for aerobatic fixed-wing aircraft")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AEROBAT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AEROBAT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AEROBAT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.0 REQUIRED)
+find_package(NLopt REQUIRED)
+# Debian's SuiteSparse 5 ships no CMake package; Ceres installs a finder beside its own config.
+list(APPEND CMAKE_MODULE_PATH "${Ceres_DIR}")
+find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(aerobat_warnings INTERFACE)
+target_compile_options(aerobat_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(AEROBAT_SANITIZE)
+  target_compile_options(aerobat_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(aerobat_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The library: one source folder per stage of the pipeline (see docs/architecture.md).
+file(GLOB_RECURSE AEROBAT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
+list(FILTER AEROBAT_SOURCES EXCLUDE REGEX ".*/src/main\\.cc$")
+add_library(aerobat ${AEROBAT_SOURCES})
+add_library(aerobat::aerobat ALIAS aerobat)
+target_include_directories(aerobat PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(aerobat PUBLIC cxx_std_17)
+target_link_libraries(aerobat
+  PUBLIC Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:aerobat_warnings> Ceres::ceres NLopt::nlopt yaml-cpp CLI11::CLI11 ${SuiteSparse_LIBRARIES})
+target_compile_definitions(aerobat PRIVATE AEROBAT_VERSION="${PROJECT_VERSION}")
+
+add_executable(aerobat_cli src/main.cc)
+set_target_properties(aerobat_cli PROPERTIES OUTPUT_NAME aerobat)
+target_link_libraries(aerobat_cli PRIVATE aerobat aerobat_warnings)
+
+include(GNUInstallDirs)
+install(TARGETS aerobat aerobat_cli EXPORT aerobatTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/aerobat DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT aerobatTargets NAMESPACE aerobat:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aerobat)
+
+if(AEROBAT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AEROBAT_BUILD_BENCHMARKS AND NOT AEROBAT_SANITIZE)
+  add_subdirectory(bench)
+endif()

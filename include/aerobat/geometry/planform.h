@@ -1,0 +1,130 @@
+// The aircraft description that every later stage reads: plates, surfaces, mass properties, propeller.
+//
+// Frames and units (one convention, used throughout aerobat; see docs/conventions.md):
+//  - Body frame B: x out of the nose, y to starboard, z out of the bottom (thesis fig. 2-4).
+//  - Every position in a planform is expressed in B, in metres, measured from the planform's reference
+//    point (any fixed point the author chooses, e.g. the nose). The CG is one such position.
+//  - The horizontal plate lies in a plane z = offset_m; its span coordinate is y.
+//    The vertical plate lies in a plane y = offset_m; its span coordinate is z.
+//  - SI units everywhere; field names in files carry their unit as a suffix (_m, _kg, _kg_m2, ...).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aerobat::geometry {
+
+enum class PlateKind { kHorizontal, kVertical };
+
+/// "horizontal" or "vertical".
+const char* to_string(PlateKind kind);
+
+/// One span-wise station of a piecewise-linear surface.
+struct Station {
+  double span_m = 0.0;  ///< span coordinate: y for the horizontal plate, z for the vertical plate [m]
+  double x_le_m = 0.0;  ///< leading-edge x in B (positive forward) [m]
+  double chord_m = 0.0; ///< chord, measured along -x from the leading edge [m], > 0
+};
+
+/// How a surface's chord varies along its span.
+enum class ChordLaw {
+  kPiecewiseLinear,  ///< linear between consecutive stations
+  kElliptic,         ///< c(s) = c0 sqrt(1 - ((s - s_c) / (b/2))^2), straight quarter-chord line
+};
+
+/// One lifting surface (wing, tail, fin, ...). A plate is the union of its surfaces.
+struct Surface {
+  std::string name;
+  ChordLaw law = ChordLaw::kPiecewiseLinear;
+  /// kPiecewiseLinear: >= 2 stations, strictly increasing span_m, every chord > 0.
+  /// kElliptic: exactly 2 stations giving the span end points (chord and x_le there are ignored).
+  std::vector<Station> stations;
+  double elliptic_root_chord_m = 0.0;      ///< kElliptic only: chord at the centre of the span
+  double elliptic_quarter_chord_x_m = 0.0; ///< kElliptic only: x of the straight quarter-chord line
+
+  double span_min_m() const { return stations.front().span_m; }
+  double span_max_m() const { return stations.back().span_m; }
+  /// Chord at span coordinate s [m]; 0 outside [span_min_m, span_max_m].
+  double chord_at(double s_m) const;
+  /// Leading-edge x at span coordinate s [m] (clamped to the end stations outside the span).
+  double x_le_at(double s_m) const;
+  /// Planform area [m^2] (exact for both chord laws).
+  double area_m2() const;
+};
+
+/// A flat plate: all its surfaces are coplanar and share the lifting line along the span axis.
+struct Plate {
+  PlateKind kind = PlateKind::kHorizontal;
+  /// Normal coordinate of the plate's plane in B [m]: z for the horizontal plate, y for the vertical.
+  double offset_m = 0.0;
+  std::vector<Surface> surfaces;
+
+  double span_min_m() const;
+  double span_max_m() const;
+  double span_m() const { return span_max_m() - span_min_m(); }
+  /// Sum of the chords of every surface covering s [m] (the lifting line sees one merged chord).
+  double chord_at(double s_m) const;
+  double area_m2() const;
+  double aspect_ratio() const { return span_m() * span_m() / area_m2(); }
+};
+
+/// Mass properties about the CG, in B.
+struct MassProperties {
+  double mass_kg = 0.0;
+  Eigen::Vector3d cg_B_m = Eigen::Vector3d::Zero();  ///< CG position in B from the reference point [m]
+  Eigen::Matrix3d inertia_B_kg_m2 = Eigen::Matrix3d::Zero();  ///< inertia tensor about the CG, in B
+};
+
+/// Propeller on the body x axis (thrust along +x_B).
+struct Propeller {
+  double diameter_m = 0.0;
+  Eigen::Vector3d hub_B_m = Eigen::Vector3d::Zero();  ///< hub position in B [m]
+  double max_thrust_N = 0.0;                           ///< > 0
+  std::optional<double> rotor_inertia_kg_m2;  ///< about the shaft, if known
+  std::optional<double> mass_kg;              ///< propeller mass, for estimating the rotor inertia
+
+  double radius_m() const { return 0.5 * diameter_m; }
+  double disc_area_m2() const;
+};
+
+/// Which section law the lifting line uses (see aero/section_law.h).
+enum class SectionLawKind { kFlatPlate, kLinear };
+const char* to_string(SectionLawKind kind);
+
+/// Discretisation settings stored with the planform.
+struct SolverSettings {
+  int stations = 80;        ///< span-wise collocation stations per plate for the fast solver (>= 8)
+  int fourier_terms = 5;    ///< N of the thesis solver (algorithm A.1), >= 1
+  int regularised_terms = 9;///< Fourier terms of the regularised answer where the problem is ill-posed
+  SectionLawKind section_law = SectionLawKind::kFlatPlate;
+};
+
+struct Planform {
+  std::string name;
+  std::string source_file;  ///< where it was read from ("" if built in code)
+  double air_density_kg_m3 = 1.225;
+  std::optional<MassProperties> mass;
+  std::optional<Propeller> propeller;
+  Plate horizontal;                 ///< required
+  std::optional<Plate> vertical;    ///< optional (a bare wing has none)
+  SolverSettings solver;
+
+  /// The plates present, horizontal first.
+  std::vector<const Plate*> plates() const;
+  /// A 64-bit hash of everything that affects the aerodynamic coefficients (geometry, density,
+  /// propeller, solver settings), used to detect a coefficients file computed for another planform.
+  std::uint64_t fingerprint() const;
+};
+
+/// Reads and validates a planform file (YAML, schema in docs/planform-format.md).
+/// @throws aerobat::InputError naming file, line, field and value for every problem found.
+Planform load_planform(const std::string& path);
+
+/// Same, from YAML text; `source_name` is used in error messages.
+/// @throws aerobat::InputError
+Planform parse_planform(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace aerobat::geometry

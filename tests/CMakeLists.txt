@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB AEROBAT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+add_executable(aerobat_tests ${AEROBAT_TEST_SOURCES})
+target_link_libraries(aerobat_tests PRIVATE aerobat aerobat_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(aerobat_tests PRIVATE
+  AEROBAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROBAT_CLI_PATH="$<TARGET_FILE:aerobat_cli>")
+add_dependencies(aerobat_tests aerobat_cli)
+gtest_discover_tests(aerobat_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

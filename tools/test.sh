@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds and runs the whole test suite: once in Release, once under AddressSanitizer +
+# UndefinedBehaviorSanitizer. Installs missing dependencies first (a no-op when all are present).
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+bash "$AEROBAT_ROOT/tools/install-deps.sh"
+
+echo "== Release build and tests"
+configure_and_build build -DCMAKE_BUILD_TYPE=Release
+ctest --test-dir "$AEROBAT_ROOT/build" --output-on-failure -j "$AEROBAT_JOBS"
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+configure_and_build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAEROBAT_SANITIZE=ON -DAEROBAT_BUILD_BENCHMARKS=OFF
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$AEROBAT_ROOT/build-asan" --output-on-failure -j "$AEROBAT_JOBS"
