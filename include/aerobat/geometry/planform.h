@@ -35,12 +35,16 @@ enum class ChordLaw {
   kElliptic,         ///< c(s) = c0 sqrt(1 - ((s - s_c) / (b/2))^2), straight quarter-chord line
 };
 
+/// "piecewise_linear" or "elliptic".
+const char* to_string(ChordLaw law);
+
 /// One lifting surface (wing, tail, fin, ...). A plate is the union of its surfaces.
 struct Surface {
   std::string name;
   ChordLaw law = ChordLaw::kPiecewiseLinear;
   /// kPiecewiseLinear: >= 2 stations, strictly increasing span_m, every chord > 0.
-  /// kElliptic: exactly 2 stations giving the span end points (chord and x_le there are ignored).
+  /// kElliptic: exactly 2 stations giving the span end points (chord and x_le there are ignored;
+  /// the loader writes chord 0 and x_le = elliptic_quarter_chord_x_m, the true values at the tips).
   std::vector<Station> stations;
   double elliptic_root_chord_m = 0.0;      ///< kElliptic only: chord at the centre of the span
   double elliptic_quarter_chord_x_m = 0.0; ///< kElliptic only: x of the straight quarter-chord line
@@ -116,6 +120,10 @@ struct Planform {
   std::vector<const Plate*> plates() const;
   /// A 64-bit hash of everything that affects the aerodynamic coefficients (geometry, density,
   /// propeller, solver settings), used to detect a coefficients file computed for another planform.
+  /// FNV-1a 64 over a canonical text of: air density; each plate's kind, offset and surfaces (chord law,
+  /// stations or elliptic parameters; surfaces sorted, so their order in the file does not matter); the
+  /// CG position (aerodynamic moments are taken about it); propeller diameter, hub and thrust limit;
+  /// all solver settings. Names, source file, mass, inertia and rotor inertia/mass are left out.
   std::uint64_t fingerprint() const;
 };
 
