@@ -1,13 +1,54 @@
 #include "aerobat/cli/app.h"
 
+#include <CLI/CLI.hpp>
+
 #include <iostream>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "commands.h"
 
 namespace aerobat::cli {
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  (void)args;
-  (void)out;
-  err << "aerobat: not yet implemented\n";
+  CLI::App app{"aerobat: aerodynamics and nonlinear control of aerobatic fixed-wing aircraft", "aerobat"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("aerobat ") + AEROBAT_VERSION);
+  SweepArgs sweep;
+  add_sweep_command(app, sweep);
+  FitArgs fit;
+  add_fit_command(app, fit);
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    out << "aerobat " << AEROBAT_VERSION << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << "aerobat: " << e.what() << "\n";
+    for (const CLI::App* sub : app.get_subcommands()) err << "run 'aerobat " << sub->get_name() << " --help' for usage\n";
+    if (app.get_subcommands().empty()) err << "run 'aerobat --help' for usage\n";
+    return 2;
+  }
+
+  try {
+    if (app.got_subcommand("sweep")) return run_sweep(sweep, out, err);
+    if (app.got_subcommand("fit")) return run_fit(fit, out, err);
+  } catch (const InputError& e) {
+    err << "aerobat: error: " << e.what() << "\n";
+    return 1;
+  } catch (const InternalError& e) {
+    err << "aerobat: " << e.what() << "\n";
+    return 3;
+  }
+  err << "aerobat: no command\n";
   return 2;
 }
 

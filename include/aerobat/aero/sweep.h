@@ -1,0 +1,64 @@
+// Sweeps of the lifting line over angle of attack, with post-stall honesty:
+//  - continuation in angle from alpha = 0, so every answer is on the branch continuous from zero lift;
+//  - a resolution check per angle (the answer at n stations against the answer at n/2), which flags the
+//    angles where the discrete problem has stopped having a resolution-independent answer
+//    (anchors.md, "The post-stall problem");
+//  - a documented regularised answer at the flagged angles: the circulation truncated to the first few
+//    Fourier modes and fitted by least squares (the thesis's own N = 5 is such a truncation).
+// See docs/lifting-line.md for the derivation and the tolerances.
+#pragma once
+
+#include <vector>
+
+#include "aerobat/aero/newton_solver.h"
+#include "aerobat/aero/thesis_solver.h"
+
+namespace aerobat::aero {
+
+struct SweepOptions {
+  int stations = 80;          ///< n of the answer; the check solves at max(8, n / 2) as well
+  NewtonOptions newton;
+  bool check_resolution = true;
+  /// The change between n/2 and n stations: the larger of the relative change of C_N (floor 1e-3 on
+  /// |C_N|) and the RMS change of the circulation relative to its RMS. An angle is flagged
+  /// resolution-dependent when a solve failed, or when some station is past the section law's peak and
+  /// the change exceeds this tolerance. Before the peak the problem is provably well-posed and the
+  /// change (a discretisation error, e.g. of a chord discontinuity) is reported but not flagged.
+  double resolution_tolerance = 2e-3;
+  bool regularise = true;     ///< return the regularised answer at flagged or unconverged angles
+  int regularised_terms = 9;  ///< Fourier modes of the regularised answer
+  double max_continuation_step_rad = 2.0 * 3.14159265358979323846 / 180.0;
+};
+
+/// Fast, honest sweep of one plate. Returns one solution per requested angle, in the requested order.
+/// Angles must be finite and within [-pi/2, pi/2] (checked: InternalError otherwise; the CLI validates
+/// user input before calling).
+std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const SectionLaw& law,
+                                        const std::vector<double>& alphas_rad, const SweepOptions& options);
+
+/// Algorithm A.1 at each angle, each started as the thesis did (elliptic start), no continuation.
+std::vector<PlateSolution> sweep_thesis(const geometry::Plate& plate, const SectionLaw& law,
+                                        const std::vector<double>& alphas_rad, const ThesisOptions& options);
+
+enum class SolverKind { kNewton, kThesis };
+const char* to_string(SolverKind kind);
+
+/// What to sweep for every plate of a planform.
+struct PlanformSweepRequest {
+  SolverKind solver = SolverKind::kNewton;
+  geometry::SectionLawKind section_law = geometry::SectionLawKind::kFlatPlate;
+  int stations = 80;      ///< newton: collocation stations; thesis: uniform stations
+  int fourier_terms = 5;  ///< thesis only
+  int regularised_terms = 9;
+  std::vector<double> alphas_rad;
+};
+
+struct PlateSweep {
+  const geometry::Plate* plate = nullptr;
+  std::vector<PlateSolution> solutions;  ///< one per requested angle
+};
+
+/// Sweeps every plate of the planform (horizontal first).
+std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const PlanformSweepRequest& request);
+
+}  // namespace aerobat::aero

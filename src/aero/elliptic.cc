@@ -1,0 +1,46 @@
+#include "aerobat/aero/elliptic.h"
+
+#include <cmath>
+
+namespace aerobat::aero {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+EllipticWingAnswer elliptic_wing_flat_plate(double alpha, double AR) {
+  // f(x) = x - atan2(sin a - sin(2x) / AR, cos a) = 0 for x = a_eff (C_L / (pi AR) = sin(2x) / AR).
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha) / (0.25 * kPi / 180.0))));
+  double x = 0.0;
+  EllipticWingAnswer answer;
+  answer.on_branch = true;
+  for (int k = 1; k <= steps; ++k) {
+    const double a = alpha * k / steps;
+    const double s = std::sin(a), c = std::cos(a);
+    bool converged = false;
+    for (int it = 0; it < 50; ++it) {
+      const double u = s - std::sin(2.0 * x) / AR;
+      const double f = x - std::atan2(u, c);
+      // d/dx atan2(u, c) = c u' / (u^2 + c^2) with u' = -2 cos(2x) / AR.
+      const double df = 1.0 + c * 2.0 * std::cos(2.0 * x) / AR / (u * u + c * c);
+      if (!(std::abs(df) > 1e-12)) break;  // fold: the branch ends
+      const double dx = -f / df;
+      x += dx;
+      if (std::abs(dx) < 1e-15) {
+        converged = true;
+        break;
+      }
+    }
+    if (!converged) {
+      answer.on_branch = false;
+      break;
+    }
+  }
+  answer.a_eff_rad = x;
+  answer.CL = kPi * std::sin(2.0 * x);
+  return answer;
+}
+
+double elliptic_lift_slope(double AR, double a0) { return a0 / (1.0 + a0 / (kPi * AR)); }
+
+}  // namespace aerobat::aero

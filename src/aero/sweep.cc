@@ -1,0 +1,258 @@
+#include "aerobat/aero/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numeric>
+
+#include "aerobat/error.h"
+
+namespace aerobat::aero {
+
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+
+/// The angles at which a continuation from alpha = 0 must stop to reach every target with steps no
+/// longer than max_step: 0, then the targets of one sign in order of magnitude, with intermediate
+/// angles inserted in long gaps. `target_index[k]` is the requested index reached at path[k], or -1.
+struct Path {
+  std::vector<double> alpha_rad;
+  std::vector<int> target_index;
+};
+
+Path continuation_path(const std::vector<double>& alphas, double max_step, double sign) {
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(alphas.size()); ++i) {
+    if ((sign > 0 && alphas[i] >= 0.0) || (sign < 0 && alphas[i] < 0.0)) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return std::abs(alphas[a]) < std::abs(alphas[b]); });
+  Path path;
+  double last = 0.0;
+  path.alpha_rad.push_back(0.0);
+  path.target_index.push_back(-1);
+  for (int index : order) {
+    const double target = alphas[index];
+    const int gaps = static_cast<int>(std::ceil(std::abs(target - last) / max_step - 1e-9));
+    for (int k = 1; k < gaps; ++k) {
+      path.alpha_rad.push_back(last + (target - last) * k / gaps);
+      path.target_index.push_back(-1);
+    }
+    path.alpha_rad.push_back(target);
+    path.target_index.push_back(index);
+    last = target;
+  }
+  return path;
+}
+
+/// Follows `path` with `solve(alpha, guess)`, predicting each start by secant extrapolation of the last
+/// two converged answers (or the last one). `unknowns(solution)` extracts the continued vector.
+template <typename Solve, typename Unknowns>
+std::vector<PlateSolution> continue_along(const Path& path, int size, std::size_t targets, Solve solve,
+                                          Unknowns unknowns) {
+  std::vector<PlateSolution> out(targets);
+  std::vector<std::pair<double, Eigen::VectorXd>> good;  // last two converged (alpha, unknowns)
+  for (std::size_t k = 0; k < path.alpha_rad.size(); ++k) {
+    const double alpha = path.alpha_rad[k];
+    Eigen::VectorXd guess = Eigen::VectorXd::Zero(size);
+    if (good.size() == 2) {
+      const auto& [a0, x0] = good[0];
+      const auto& [a1, x1] = good[1];
+      guess = x1 + (x1 - x0) * ((alpha - a1) / (a1 - a0));
+    } else if (good.size() == 1) {
+      guess = good[0].second;
+    }
+    PlateSolution sol = solve(alpha, guess);
+    if (sol.converged()) {
+      if (good.size() == 2) good.erase(good.begin());
+      if (good.empty() || good.back().first != alpha) good.emplace_back(alpha, unknowns(sol));
+    }
+    if (path.target_index[k] >= 0) out[path.target_index[k]] = std::move(sol);
+  }
+  return out;
+}
+
+/// Runs continue_along over the non-negative and the negative angles separately (each from 0).
+template <typename Solve, typename Unknowns>
+std::vector<PlateSolution> continuation(const std::vector<double>& alphas, double max_step, int size, Solve solve,
+                                        Unknowns unknowns) {
+  std::vector<PlateSolution> out(alphas.size());
+  for (double sign : {1.0, -1.0}) {
+    const Path path = continuation_path(alphas, max_step, sign);
+    std::vector<PlateSolution> part = continue_along(path, size, alphas.size(), solve, unknowns);
+    for (std::size_t i = 0; i < alphas.size(); ++i) {
+      if ((sign > 0) == (alphas[i] >= 0.0)) out[i] = std::move(part[i]);
+    }
+  }
+  return out;
+}
+
+std::vector<PlateSolution> newton_path(const NewtonLiftingLine& solver, const std::vector<double>& alphas,
+                                       double max_step) {
+  return continuation(
+      alphas, max_step, solver.stations().size(),
+      [&](double a, const Eigen::VectorXd& g) { return solver.solve(a, g); },
+      [](const PlateSolution& s) { return s.G_m; });
+}
+
+std::vector<PlateSolution> truncated_path(const NewtonLiftingLine& solver, int terms,
+                                          const std::vector<double>& alphas, double max_step) {
+  return continuation(
+      alphas, max_step, terms,
+      [&](double a, const Eigen::VectorXd& A) { return solver.solve_truncated(a, terms, A, nullptr); },
+      [&](const PlateSolution& s) { return Eigen::VectorXd(solver.fourier_coefficients(s.G_m).head(terms)); });
+}
+
+/// Compares the answer at n stations with the answer at n/2, the latter interpolated to the fine
+/// stations by its own sine series (eq. A.33).
+class ResolutionCheck {
+ public:
+  ResolutionCheck(const NewtonLiftingLine& fine, const NewtonLiftingLine& coarse) : fine_(fine), coarse_(coarse) {
+    const Eigen::VectorXd& theta = fine.stations().theta_rad;
+    const int modes = coarse.stations().size();
+    modes_on_fine_.resize(theta.size(), modes);
+    for (int i = 0; i < theta.size(); ++i) {
+      for (int m = 0; m < modes; ++m) modes_on_fine_(i, m) = std::sin((m + 1) * theta[i]);
+    }
+    modes_on_fine_ *= 2.0 * coarse.stations().span_m;
+  }
+
+  /// max(relative change of C_N, change of G relative to its maximum); infinity if either failed.
+  double change(const PlateSolution& f, const PlateSolution& c) const {
+    if (!f.converged() || !c.converged()) return std::numeric_limits<double>::infinity();
+    const Eigen::VectorXd coarse_on_fine = modes_on_fine_ * coarse_.fourier_coefficients(c.G_m);
+    // Below 1e-6 chords the circulation is at the solver's noise level (tolerance 1e-10 of a chord).
+    const double G_scale = std::max(f.G_m.norm(), 1e-6 * fine_.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
+    const double dG = (f.G_m - coarse_on_fine).norm() / G_scale;
+    const double dCN = std::abs(f.CN - c.CN) / std::max(std::abs(f.CN), 1e-3);
+    return std::max(dG, dCN);
+  }
+
+ private:
+  const NewtonLiftingLine& fine_;
+  const NewtonLiftingLine& coarse_;
+  Eigen::MatrixXd modes_on_fine_;
+};
+
+/// Largest |a_eff| of the fine answer, or of the coarse one where the fine has no distribution.
+double max_abs_effective_angle(const PlateSolution& fine, const PlateSolution& coarse) {
+  const PlateSolution& s = fine.a_eff_rad.size() > 0 ? fine : coarse;
+  return s.a_eff_rad.size() > 0 ? s.a_eff_rad.cwiseAbs().maxCoeff() : 0.0;
+}
+
+void check_angles(const std::vector<double>& alphas) {
+  for (double a : alphas) {
+    AEROBAT_ASSERT(std::isfinite(a) && std::abs(a) <= kHalfPi + 1e-12,
+                   "angle of attack " << a << " rad is outside [-pi/2, pi/2]");
+  }
+}
+
+}  // namespace
+
+std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const SectionLaw& law,
+                                        const std::vector<double>& alphas, const SweepOptions& options) {
+  check_angles(alphas);
+  const double step = options.max_continuation_step_rad;
+  const NewtonLiftingLine fine(plate, options.stations, law, options.newton);
+
+  // The half-resolution answer first: it is 8x cheaper, and where it fails the angle is flagged anyway.
+  std::vector<PlateSolution> check;
+  std::unique_ptr<NewtonLiftingLine> coarse;
+  std::unique_ptr<ResolutionCheck> checker;
+  if (options.check_resolution) {
+    coarse = std::make_unique<NewtonLiftingLine>(plate, std::max(8, options.stations / 2), law, options.newton);
+    check = newton_path(*coarse, alphas, step);
+    checker = std::make_unique<ResolutionCheck>(fine, *coarse);
+  }
+  std::vector<PlateSolution> regular;
+  if (options.regularise) {
+    regular = truncated_path(fine, std::min(options.regularised_terms, options.stations), alphas, step);
+  }
+  auto hopeless = [&](double alpha) {
+    if (check.empty() || regular.empty()) return false;
+    for (std::size_t i = 0; i < alphas.size(); ++i) {
+      if (alphas[i] == alpha) return !check[i].converged();
+    }
+    return false;  // an intermediate continuation angle
+  };
+  std::vector<PlateSolution> result = continuation(
+      alphas, step, fine.stations().size(),
+      [&](double a, const Eigen::VectorXd& g) {
+        if (!hopeless(a)) return fine.solve(a, g);
+        PlateSolution skipped;
+        skipped.alpha_rad = a;
+        skipped.status = SolveStatus::kSkipped;
+        return skipped;
+      },
+      [](const PlateSolution& s) { return s.G_m; });
+
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    PlateSolution& sol = result[i];
+    // A full-resolution solve that failed from the continuation start gets one more try from the
+    // regularised answer, which is often inside Newton's basin when the continuation's guess is not.
+    if (!regular.empty() && sol.status != SolveStatus::kSkipped && !sol.converged() && regular[i].converged()) {
+      PlateSolution retry = fine.solve(alphas[i], regular[i].G_m);
+      retry.iterations += sol.iterations;
+      if (retry.converged()) sol = std::move(retry);
+    }
+    if (checker) {
+      sol.resolution_checked = true;
+      sol.resolution_change = checker->change(sol, check[i]);
+      // Before any station passes the section law's peak, J = I + diag(e) D has e >= 0 and D similar to
+      // a positive operator, so the discrete problem is well-posed at every resolution and a change is
+      // discretisation error (reported, not flagged). Past the peak, uniqueness is lost and a change
+      // above the tolerance means the answer depends on the resolution.
+      const bool past_peak = max_abs_effective_angle(sol, check[i]) > law.peak_angle_rad();
+      sol.resolution_dependent = !std::isfinite(sol.resolution_change) ||
+                                 (past_peak && !(sol.resolution_change <= options.resolution_tolerance));
+    }
+    const bool trustworthy = sol.converged() && !sol.resolution_dependent;
+    if (trustworthy || regular.empty() || !regular[i].converged()) continue;
+    PlateSolution& reg = regular[i];
+    reg.regularised = true;
+    reg.resolution_checked = sol.resolution_checked;
+    reg.resolution_dependent = sol.resolution_dependent;
+    reg.resolution_change = sol.resolution_change;
+    sol = std::move(reg);
+  }
+  return result;
+}
+
+std::vector<PlateSolution> sweep_thesis(const geometry::Plate& plate, const SectionLaw& law,
+                                        const std::vector<double>& alphas, const ThesisOptions& options) {
+  check_angles(alphas);
+  const ThesisLiftingLine solver(plate, law, options);
+  std::vector<PlateSolution> out;
+  out.reserve(alphas.size());
+  for (double a : alphas) out.push_back(solver.solve(a));
+  return out;
+}
+
+const char* to_string(SolverKind kind) { return kind == SolverKind::kNewton ? "newton" : "thesis"; }
+
+std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const PlanformSweepRequest& request) {
+  const std::unique_ptr<SectionLaw> law = make_section_law(request.section_law);
+  std::vector<PlateSweep> out;
+  for (const geometry::Plate* plate : planform.plates()) {
+    PlateSweep sweep;
+    sweep.plate = plate;
+    if (request.solver == SolverKind::kNewton) {
+      SweepOptions options;
+      options.stations = request.stations;
+      options.regularised_terms = request.regularised_terms;
+      sweep.solutions = sweep_newton(*plate, *law, request.alphas_rad, options);
+    } else {
+      ThesisOptions options;
+      options.stations = request.stations;
+      options.fourier_terms = request.fourier_terms;
+      sweep.solutions = sweep_thesis(*plate, *law, request.alphas_rad, options);
+    }
+    out.push_back(std::move(sweep));
+  }
+  return out;
+}
+
+}  // namespace aerobat::aero
