@@ -93,6 +93,20 @@ void NewtonLiftingLine::residual(double alpha_rad, const Eigen::VectorXd& G, con
   }
 }
 
+Eigen::VectorXd NewtonLiftingLine::consistency_residual(double alpha_rad, const Eigen::VectorXd& G_m) const {
+  Eigen::VectorXd R;
+  residual(alpha_rad, G_m, downwash_ * G_m, R, nullptr);
+  return R;
+}
+
+Eigen::MatrixXd NewtonLiftingLine::consistency_jacobian(double alpha_rad, const Eigen::VectorXd& G_m) const {
+  Eigen::VectorXd R, e;
+  residual(alpha_rad, G_m, downwash_ * G_m, R, &e);
+  Eigen::MatrixXd J = e.asDiagonal() * downwash_;
+  J.diagonal().array() += 1.0;
+  return J;
+}
+
 double NewtonLiftingLine::residual_norm(const Eigen::VectorXd& R) const {
   return R.lpNorm<Eigen::Infinity>() / mean_chord_m_;
 }

@@ -39,6 +39,13 @@ class NewtonLiftingLine {
   PlateSolution solve_truncated(double alpha_rad, int terms, const Eigen::VectorXd& A_initial,
                                 Eigen::VectorXd* A_out) const;
 
+  /// The consistency residual R_i = G_i - (c_i/2) c_l(a_eff,i) at all n stations, and its exact
+  /// Jacobian dR/dG = I + diag(e) D (what solve() factorises, before the symmetric reduction).
+  Eigen::VectorXd consistency_residual(double alpha_rad, const Eigen::VectorXd& G_m) const;
+  Eigen::MatrixXd consistency_jacobian(double alpha_rad, const Eigen::VectorXd& G_m) const;
+  /// True when the plate's chord is symmetric and solve() works in the symmetric subspace.
+  bool uses_symmetry() const { return unknowns_ != stations_.size(); }
+
   const SpanStations& stations() const { return stations_; }
   /// w = D G: downwash at the stations from the circulation at the stations (eqs. A.36-A.38).
   const Eigen::MatrixXd& downwash_operator() const { return downwash_; }
