@@ -1,30 +1,39 @@
 // Reading and validating planform files. The schema is documented in docs/planform-format.md.
 //
 // Every problem throws aerobat::InputError naming the file, the 1-based line, the dotted field path and
-// the value as written. The readers below never use yaml-cpp's as<T>(): it accepts .nan/.inf, quoted
-// numbers and hexadecimal integers silently, and reports failures without the field's path.
+// the value as written. The generic strict readers (Field, Map, finite, integer, ...) are in
+// aerobat/io/yaml_reader.h; this file holds what is particular to planforms.
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
+#include "aerobat/io/yaml_reader.h"
 
 #include <Eigen/Cholesky>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace aerobat::geometry {
 namespace {
 
-using Keys = std::vector<std::string>;
+using io::yaml::choice;
+using io::yaml::Field;
+using io::yaml::finite;
+using io::yaml::finite_or;
+using io::yaml::integer;
+using io::yaml::Keys;
+using io::yaml::line_of;
+using io::yaml::load_document;
+using io::yaml::Map;
+using io::yaml::name;
+using io::yaml::optional_positive;
+using io::yaml::positive;
+using io::yaml::sequence;
+using io::yaml::vector3;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinSolverStations = 8;
@@ -32,310 +41,6 @@ constexpr int kMaxSolverStations = 2000;
 /// Slack of the inertia triangle inequality, as a fraction of the trace: a lamina has Izz = Ixx + Iyy
 /// exactly, and moments rounded to three significant figures can miss that by about 0.4 % of the trace.
 constexpr double kInertiaTriangleSlack = 5e-3;
-
-// --- Text helpers ----------------------------------------------------------------------------------
-
-/// The value of a node as written: the scalar (quoted if it was quoted), or a one-line flow rendering.
-std::string written(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Tag() == "!" ? "\"" + node.Scalar() + "\"" : node.Scalar();
-  if (!node.IsSequence() && !node.IsMap()) return "";
-  YAML::Emitter emitter;
-  emitter << YAML::Flow << node;
-  std::string text = emitter.c_str();
-  constexpr std::size_t kMaxLength = 80;
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
-  return text;
-}
-
-std::string kind_of(const YAML::Node& node) {
-  if (node.IsSequence()) return "a sequence";
-  if (node.IsMap()) return "a mapping";
-  if (node.IsScalar()) return node.Tag() == "!" ? "a quoted string" : "a string";
-  return "no value";
-}
-
-std::string lower(std::string text) {
-  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return text;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-    }
-  }
-  return row[b.size()];
-}
-
-std::string join(const Keys& words) {
-  std::string out;
-  for (const std::string& word : words) out += (out.empty() ? "" : ", ") + word;
-  return out;
-}
-
-/// How far `given` is from `candidate`: the edit distance, or 1 if `given` is `candidate` without its
-/// end (a key written without its unit suffix, "span" for "span_m").
-std::size_t distance(const std::string& given, const std::string& candidate) {
-  const std::string a = lower(given);
-  const std::string b = lower(candidate);
-  if (a.size() >= 3 && a.size() < b.size() && b.compare(0, a.size(), a) == 0) return 1;
-  return edit_distance(a, b);
-}
-
-/// "did you mean 'chord_m'? allowed: a, b, c" (the suggestion only when one is close enough).
-std::string suggest(const std::string& given, const Keys& allowed) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, given.size() / 3) + 1;
-  for (const std::string& candidate : allowed) {
-    if (distance(given, candidate) < best_distance) best = candidate, best_distance = distance(given, candidate);
-  }
-  const std::string hint = best.empty() ? "" : "did you mean '" + best + "'? ";
-  return hint + "allowed: " + join(allowed);
-}
-
-/// The text of 0-based line `index` of `text`, trimmed ("" if there is no such line).
-std::string line_text(const std::string& text, int index) {
-  std::istringstream lines(text);
-  std::string line;
-  for (int i = 0; std::getline(lines, line); ++i) {
-    if (i < index) continue;
-    const auto first = line.find_first_not_of(" \t\r");
-    const auto last = line.find_last_not_of(" \t\r");
-    return first == std::string::npos ? "" : line.substr(first, last - first + 1);
-  }
-  return "";
-}
-
-int line_of(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
-
-// --- Numbers (locale-independent, strict) ---------------------------------------------------------
-
-/// True for the spellings of NaN and infinity that YAML or strtod accept (.nan, .inf, -.Inf, inf, ...).
-bool names_non_finite(const std::string& text) {
-  std::string body = lower(text);
-  if (!body.empty() && (body[0] == '+' || body[0] == '-')) body.erase(0, 1);
-  if (!body.empty() && body[0] == '.') body.erase(0, 1);
-  return body == "nan" || body == "inf" || body == "infinity";
-}
-
-template <typename T>
-struct Parsed {
-  std::optional<T> value;     ///< set if all of the text is one number of type T
-  bool out_of_range = false;  ///< the text is a number, but T cannot hold it
-};
-
-/// The number in `text` if all of it is one (an optional leading '+' is allowed).
-template <typename T>
-Parsed<T> parse_whole(const std::string& text) {
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') {
-    ++begin;
-    if (begin == end || *begin == '+' || *begin == '-') return {};  // "+", "++1", "+-1"
-  }
-  T value{};
-  const auto [stop, error] = std::from_chars(begin, end, value);
-  if (stop != end) return {};
-  if (error == std::errc::result_out_of_range) return {std::nullopt, true};
-  if (error != std::errc()) return {};
-  return {value, false};
-}
-
-// --- Field: a node, its dotted path and its file ---------------------------------------------------
-
-class Field {
- public:
-  /// `line` (1-based) overrides the node's own: yaml-cpp marks an empty value on the line after its key.
-  Field(YAML::Node node, std::string path, std::string file, int line = 0)
-      : node_(std::move(node)),
-        path_(std::move(path)),
-        file_(std::move(file)),
-        line_(line > 0 ? line : line_of(node_.Mark())) {}
-
-  const YAML::Node& node() const { return node_; }
-  const std::string& path() const { return path_; }
-  int line() const { return line_; }
-
-  /// A named part of this field: path "<path>.<name>".
-  Field child(const std::string& name, const YAML::Node& node, int line = 0) const {
-    return Field(node, path_.empty() ? name : path_ + "." + name, file_, line);
-  }
-  /// Another node under the same path (e.g. a malformed key of this mapping).
-  Field at(const YAML::Node& node) const { return Field(node, path_, file_); }
-  /// Element i of this sequence: path "<path>[i]".
-  Field element(std::size_t i, const YAML::Node& node) const {
-    return Field(node, path_ + "[" + std::to_string(i) + "]", file_);
-  }
-
-  /// Throws an InputError at this field, with its value as written.
-  [[noreturn]] void fail(const std::string& problem) const { fail(problem, written(node_)); }
-  [[noreturn]] void fail(const std::string& problem, const std::string& value) const {
-    throw InputError(file_, line_, path_, problem, value);
-  }
-
- private:
-  YAML::Node node_;
-  std::string path_;
-  std::string file_;
-  int line_;
-};
-
-void expect_map(const Field& field) {
-  if (!field.node().IsMap()) field.fail("expected a mapping of keys, got " + kind_of(field.node()));
-}
-
-std::vector<Field> sequence(const Field& field, std::size_t min_size, const std::string& what) {
-  if (!field.node().IsSequence()) field.fail("expected a sequence of " + what + ", got " + kind_of(field.node()));
-  if (field.node().size() < min_size) field.fail("needs at least " + std::to_string(min_size) + " " + what);
-  std::vector<Field> elements;
-  for (std::size_t i = 0; i < field.node().size(); ++i) elements.push_back(field.element(i, field.node()[i]));
-  return elements;
-}
-
-// --- Map: a mapping checked for duplicate and unknown keys -----------------------------------------
-
-class Map {
- public:
-  /// Checks that `field` is a mapping whose keys are plain scalars, distinct, and among `allowed`.
-  /// yaml-cpp 0.7 keeps every pair of a mapping, duplicates included, in document order, so a second
-  /// occurrence of a key is seen here while iterating (operator[] would silently return the first).
-  Map(Field field, const Keys& allowed) : field_(std::move(field)) {
-    expect_map(field_);
-    for (auto it = field_.node().begin(); it != field_.node().end(); ++it) add(it->first, it->second, allowed);
-  }
-
-  const Field& field() const { return field_; }
-  bool has(const std::string& key) const { return find(key) != nullptr; }
-
-  Field required(const std::string& key) const {
-    if (const Entry* entry = find(key)) return entry->value;
-    field_.child(key, field_.node()).fail("missing required key '" + key + "'", "");
-  }
-
-  std::optional<Field> optional(const std::string& key) const {
-    const Entry* entry = find(key);
-    return entry ? std::optional<Field>(entry->value) : std::nullopt;
-  }
-
-  /// Rejects keys that are valid for the mapping in general but not in this case (`context`).
-  void restrict_to(const Keys& subset, const std::string& context) const {
-    for (const Entry& entry : entries_) {
-      if (std::find(subset.begin(), subset.end(), entry.key) != subset.end()) continue;
-      entry.key_field.fail("key does not apply to " + context + " (allowed: " + join(subset) + ")");
-    }
-  }
-
- private:
-  struct Entry {
-    std::string key;
-    Field key_field;  ///< the key node, for messages about the key itself
-    Field value;
-  };
-
-  void add(const YAML::Node& key, const YAML::Node& value, const Keys& allowed) {
-    if (!key.IsScalar()) field_.at(key).fail("keys must be plain names, not " + kind_of(key));
-    const Field key_field = field_.child(key.Scalar(), key);
-    if (const Entry* first = find(key.Scalar())) {
-      key_field.fail("duplicate key (first given on line " + std::to_string(first->key_field.line()) + ")");
-    }
-    if (std::find(allowed.begin(), allowed.end(), key.Scalar()) == allowed.end()) {
-      key_field.fail("unknown key; " + suggest(key.Scalar(), allowed));
-    }
-    const int value_line = value.IsNull() ? key_field.line() : 0;
-    entries_.push_back({key.Scalar(), key_field, field_.child(key.Scalar(), value, value_line)});
-  }
-
-  const Entry* find(const std::string& key) const {
-    for (const Entry& entry : entries_) {
-      if (entry.key == key) return &entry;
-    }
-    return nullptr;
-  }
-
-  Field field_;
-  std::vector<Entry> entries_;
-};
-
-// --- Scalar readers -------------------------------------------------------------------------------
-
-const std::string& plain_scalar(const Field& field, const std::string& expected) {
-  if (!field.node().IsScalar() || field.node().Tag() == "!") {
-    field.fail("expected " + expected + ", got " + kind_of(field.node()));
-  }
-  return field.node().Scalar();
-}
-
-double finite(const Field& field) {
-  const std::string& text = plain_scalar(field, "a number");
-  const Parsed<double> parsed = parse_whole<double>(text);
-  if (names_non_finite(text) || (parsed.value && !std::isfinite(*parsed.value))) {
-    field.fail("must be a finite number (NaN and infinity are not allowed)");
-  }
-  if (parsed.out_of_range) field.fail("is out of the range of a double-precision number");
-  if (!parsed.value) field.fail("expected a number");
-  return *parsed.value;
-}
-
-double positive(const Field& field) {
-  const double value = finite(field);
-  if (!(value > 0.0)) field.fail("must be > 0");
-  return value;
-}
-
-int integer(const Field& field, int min, int max) {
-  const std::string& text = plain_scalar(field, "an integer");
-  const Parsed<long long> parsed = parse_whole<long long>(text);
-  if (parsed.out_of_range) field.fail("must be between " + std::to_string(min) + " and " + std::to_string(max));
-  if (!parsed.value) {
-    field.fail(parse_whole<double>(text).value ? "must be an integer (no decimal point or exponent)"
-                                               : "expected an integer");
-  }
-  const long long value = *parsed.value;
-  if (value < min) field.fail("must be >= " + std::to_string(min));
-  if (value > max) field.fail("must be <= " + std::to_string(max));
-  return static_cast<int>(value);
-}
-
-std::string name(const Field& field) {
-  if (!field.node().IsScalar()) field.fail("expected a string, got " + kind_of(field.node()));
-  if (field.node().Scalar().empty()) field.fail("must not be empty");
-  return field.node().Scalar();
-}
-
-/// One of `options` by name; the error lists them (and suggests the closest).
-template <typename Enum>
-Enum choice(const Field& field, const std::vector<std::pair<std::string, Enum>>& options, const std::string& what) {
-  const std::string given = name(field);
-  Keys names;
-  for (const auto& [option, value] : options) {
-    if (option == given) return value;
-    names.push_back(option);
-  }
-  field.fail("unknown " + what + "; " + suggest(given, names));
-}
-
-Eigen::Vector3d vector3(const Field& field) {
-  const std::vector<Field> parts = sequence(field, 0, "numbers");
-  if (parts.size() != 3) field.fail("expected exactly 3 numbers [x, y, z]");
-  return {finite(parts[0]), finite(parts[1]), finite(parts[2])};
-}
-
-double finite_or(const Map& map, const std::string& key, double fallback) {
-  const std::optional<Field> field = map.optional(key);
-  return field ? finite(*field) : fallback;
-}
-
-std::optional<double> optional_positive(const Map& map, const std::string& key) {
-  const std::optional<Field> field = map.optional(key);
-  return field ? std::optional<double>(positive(*field)) : std::nullopt;
-}
 
 // --- Mass properties and propeller ----------------------------------------------------------------
 
@@ -572,29 +277,10 @@ Planform read_planform(const Field& root) {
   return planform;
 }
 
-/// The one YAML document in `text`.
-YAML::Node load_document(const std::string& text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& error) {
-    throw InputError(source_name, line_of(error.mark), "", "YAML syntax error: " + error.msg,
-                     line_text(text, error.mark.line));
-  }
-  if (documents.empty() || (documents.size() == 1 && documents.front().IsNull())) {
-    throw InputError(source_name, 0, "", "file is empty: expected a YAML mapping starting with 'aircraft:'");
-  }
-  if (documents.size() > 1) {
-    throw InputError(source_name, line_of(documents[1].Mark()), "",
-                     "holds more than one YAML document ('---'); a planform file holds exactly one");
-  }
-  return documents.front();
-}
-
 }  // namespace
 
 Planform parse_planform(const std::string& yaml_text, const std::string& source_name) {
-  const Field root(load_document(yaml_text, source_name), "", source_name);
+  const Field root(load_document(yaml_text, source_name, "aircraft", "a planform file"), "", source_name);
   if (!root.node().IsMap()) root.fail("the top level must be a mapping starting with 'aircraft:'");
   try {
     Planform planform = read_planform(root);
@@ -606,14 +292,7 @@ Planform parse_planform(const std::string& yaml_text, const std::string& source_
 }
 
 Planform load_planform(const std::string& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw InputError(path, 0, "", "file not found");
-  if (!std::filesystem::is_regular_file(path, error)) throw InputError(path, 0, "", "is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_planform(text.str(), path);
+  return parse_planform(io::yaml::read_text_file(path), path);
 }
 
 }  // namespace aerobat::geometry

@@ -10,8 +10,4 @@ namespace aerobat::io {
 /// @throws aerobat::InputError naming the path if it cannot be written (missing directory, permissions)
 void write_file_atomically(const std::string& path, const std::string& content);
 
-/// Reads a whole text file.
-/// @throws aerobat::InputError naming the path if it cannot be read
-std::string read_file(const std::string& path);
-
 }  // namespace aerobat::io
