@@ -1,0 +1,117 @@
+// Lifting-line timings on the bundled rectangular AR 6 plate with the flat-plate section law
+// (c_l = pi sin 2a, thesis eq. 2.4). Results and the exact commands: docs/performance.md, "Lifting line".
+//
+//  - NewtonSolve:              one Newton solve at 10 deg from zero circulation, solver built outside the loop;
+//  - NewtonConstructAndSolve:  the same, including the O(n^3) construction of the downwash operator;
+//  - SweepNewton:              the 91-angle sweep 0..90 deg, default SweepOptions (resolution check at n/2
+//                              and the regularised answer at flagged angles) - the headline figure;
+//  - SweepNewtonBare:          the same sweep without the resolution check and the regularisation;
+//  - ThesisSolve:              algorithm A.1 (81 stations, N = 5) at 10 deg, for comparison.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "aerobat/aero/newton_solver.h"
+#include "aerobat/aero/section_law.h"
+#include "aerobat/aero/sweep.h"
+#include "aerobat/aero/thesis_solver.h"
+#include "aerobat/geometry/planform.h"
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kSingleSolveAlphaDeg = 10.0;
+
+/// The plate of planforms/rectangular_ar6.yaml, loaded once per process.
+const aerobat::geometry::Plate& rectangular_ar6_plate() {
+  static const aerobat::geometry::Planform planform =
+      aerobat::geometry::load_planform(std::string(AEROBAT_SOURCE_DIR) + "/planforms/rectangular_ar6.yaml");
+  return planform.horizontal;
+}
+
+/// 0, 1, ..., 90 deg in radians.
+std::vector<double> sweep_angles_rad() {
+  std::vector<double> alphas;
+  for (int deg = 0; deg <= 90; ++deg) alphas.push_back(deg * kDegToRad);
+  return alphas;
+}
+
+void set_stations_label(benchmark::State& state, int stations) {
+  state.SetLabel("stations=" + std::to_string(stations));
+}
+
+void BM_NewtonSolve(benchmark::State& state) {
+  const int stations = static_cast<int>(state.range(0));
+  const aerobat::aero::FlatPlateLaw law;
+  const aerobat::aero::NewtonLiftingLine solver(rectangular_ar6_plate(), stations, law);
+  const Eigen::VectorXd G_initial = Eigen::VectorXd::Zero(stations);
+  const double alpha_rad = kSingleSolveAlphaDeg * kDegToRad;
+  for (auto _ : state) {
+    aerobat::aero::PlateSolution solution = solver.solve(alpha_rad, G_initial);
+    benchmark::DoNotOptimize(solution);
+  }
+  set_stations_label(state, stations);
+}
+BENCHMARK(BM_NewtonSolve)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+void BM_NewtonConstructAndSolve(benchmark::State& state) {
+  const int stations = static_cast<int>(state.range(0));
+  const aerobat::aero::FlatPlateLaw law;
+  const aerobat::geometry::Plate& plate = rectangular_ar6_plate();
+  const Eigen::VectorXd G_initial = Eigen::VectorXd::Zero(stations);
+  const double alpha_rad = kSingleSolveAlphaDeg * kDegToRad;
+  for (auto _ : state) {
+    const aerobat::aero::NewtonLiftingLine solver(plate, stations, law);
+    aerobat::aero::PlateSolution solution = solver.solve(alpha_rad, G_initial);
+    benchmark::DoNotOptimize(solution);
+  }
+  set_stations_label(state, stations);
+}
+BENCHMARK(BM_NewtonConstructAndSolve)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+void run_sweep(benchmark::State& state, const aerobat::aero::SweepOptions& options) {
+  const aerobat::aero::FlatPlateLaw law;
+  const aerobat::geometry::Plate& plate = rectangular_ar6_plate();
+  const std::vector<double> alphas_rad = sweep_angles_rad();
+  for (auto _ : state) {
+    std::vector<aerobat::aero::PlateSolution> solutions =
+        aerobat::aero::sweep_newton(plate, law, alphas_rad, options);
+    benchmark::DoNotOptimize(solutions);
+  }
+  set_stations_label(state, options.stations);
+}
+
+void BM_SweepNewton(benchmark::State& state) {
+  aerobat::aero::SweepOptions options;
+  options.stations = static_cast<int>(state.range(0));
+  run_sweep(state, options);
+}
+BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
+
+void BM_SweepNewtonBare(benchmark::State& state) {
+  aerobat::aero::SweepOptions options;
+  options.stations = static_cast<int>(state.range(0));
+  options.check_resolution = false;
+  options.regularise = false;
+  run_sweep(state, options);
+}
+BENCHMARK(BM_SweepNewtonBare)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
+
+void BM_ThesisSolve(benchmark::State& state) {
+  const aerobat::aero::FlatPlateLaw law;
+  aerobat::aero::ThesisOptions options;
+  options.stations = 81;
+  options.fourier_terms = 5;
+  const aerobat::aero::ThesisLiftingLine solver(rectangular_ar6_plate(), law, options);
+  const double alpha_rad = kSingleSolveAlphaDeg * kDegToRad;
+  for (auto _ : state) {
+    aerobat::aero::PlateSolution solution = solver.solve(alpha_rad);
+    benchmark::DoNotOptimize(solution);
+  }
+  set_stations_label(state, options.stations);
+}
+BENCHMARK(BM_ThesisSolve)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
