@@ -18,6 +18,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_sweep_command(app, sweep);
   FitArgs fit;
   add_fit_command(app, fit);
+  TrimArgs trim;
+  add_trim_command(app, trim);
+  ForcesArgs forces;
+  add_forces_command(app, forces);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
   try {
@@ -41,6 +45,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     if (app.got_subcommand("sweep")) return run_sweep(sweep, out, err);
     if (app.got_subcommand("fit")) return run_fit(fit, out, err);
+    if (app.got_subcommand("trim")) return run_trim(trim, out, err);
+    if (app.got_subcommand("forces")) return run_forces(forces, out, err);
   } catch (const InputError& e) {
     err << "aerobat: error: " << e.what() << "\n";
     return 1;

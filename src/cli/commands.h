@@ -27,9 +27,33 @@ struct SweepArgs : LiftingLineArgs {
 
 struct FitArgs : LiftingLineArgs {};
 
+/// Options of the commands that build the flight models.
+struct ModelArgs {
+  std::string planform;
+  std::string coefficients;  ///< "" = fit in memory with the planform's settings
+  std::string wake = "static";
+  std::string output;
+};
+
+struct TrimArgs : ModelArgs {
+  std::string speed = "0:12:0.5";
+};
+
+struct ForcesArgs : ModelArgs {
+  double speed_mps = 5.0;
+  std::string alpha = "-90:90:15";
+  std::string beta = "-45:45:15";
+  std::string rate = "-2:2:2";
+  std::string thrust = "0:2:1";
+};
+
 void add_sweep_command(CLI::App& app, SweepArgs& args);
 void add_fit_command(CLI::App& app, FitArgs& args);
+void add_trim_command(CLI::App& app, TrimArgs& args);
+void add_forces_command(CLI::App& app, ForcesArgs& args);
 int run_sweep(const SweepArgs& args, std::ostream& out, std::ostream& err);
+int run_trim(const TrimArgs& args, std::ostream& out, std::ostream& err);
+int run_forces(const ForcesArgs& args, std::ostream& out, std::ostream& err);
 int run_fit(const FitArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace aerobat::cli

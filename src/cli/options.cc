@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "aerobat/error.h"
 
@@ -11,11 +12,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double parse_number(const std::string& part, const std::string& option, const std::string& text) {
+double parse_number(const std::string& part, const std::string& option, const std::string& text,
+                    const std::string& unit) {
   char* end = nullptr;
   const double value = std::strtod(part.c_str(), &end);
   if (part.empty() || end != part.c_str() + part.size()) {
-    throw InputError("", 0, option, "expected numbers in degrees as start:stop:step", text);
+    throw InputError("", 0, option, "expected numbers in " + unit + " as start:stop:step", text);
   }
   if (!std::isfinite(value)) throw InputError("", 0, option, "angles must be finite", text);
   return value;
@@ -23,12 +25,14 @@ double parse_number(const std::string& part, const std::string& option, const st
 
 }  // namespace
 
-std::vector<double> AlphaRange::angles_deg() const {
+std::vector<double> NumberRange::values() const {
   std::vector<double> out;
-  const long count = static_cast<long>(std::floor((stop_deg - start_deg) / step_deg + 1e-9)) + 1;
-  for (long i = 0; i < count; ++i) out.push_back(start_deg + static_cast<double>(i) * step_deg);
+  const long count = static_cast<long>(std::floor((stop - start) / step + 1e-9)) + 1;
+  for (long i = 0; i < count; ++i) out.push_back(start + static_cast<double>(i) * step);
   return out;
 }
+
+std::vector<double> AlphaRange::angles_deg() const { return NumberRange{start_deg, stop_deg, step_deg}.values(); }
 
 std::vector<double> AlphaRange::angles_rad() const {
   std::vector<double> out = angles_deg();
@@ -36,7 +40,8 @@ std::vector<double> AlphaRange::angles_rad() const {
   return out;
 }
 
-AlphaRange parse_alpha_range(const std::string& text, const std::string& option) {
+NumberRange parse_range(const std::string& text, const std::string& option, double min, double max,
+                        const std::string& unit) {
   std::vector<std::string> parts;
   std::size_t begin = 0;
   while (true) {
@@ -45,26 +50,30 @@ AlphaRange parse_alpha_range(const std::string& text, const std::string& option)
     if (colon == std::string::npos) break;
     begin = colon + 1;
   }
-  AlphaRange range;
+  NumberRange range;
   if (parts.size() == 1) {
-    range.start_deg = range.stop_deg = parse_number(parts[0], option, text);
-    range.step_deg = 1.0;
+    range.start = range.stop = parse_number(parts[0], option, text, unit);
   } else if (parts.size() == 3) {
-    range.start_deg = parse_number(parts[0], option, text);
-    range.stop_deg = parse_number(parts[1], option, text);
-    range.step_deg = parse_number(parts[2], option, text);
+    range.start = parse_number(parts[0], option, text, unit);
+    range.stop = parse_number(parts[1], option, text, unit);
+    range.step = parse_number(parts[2], option, text, unit);
   } else {
-    throw InputError("", 0, option, "expected start:stop:step in degrees, or one angle", text);
+    throw InputError("", 0, option, "expected start:stop:step in " + unit + ", or one value", text);
   }
-  if (!(range.step_deg > 0.0)) throw InputError("", 0, option, "step must be > 0", text);
-  if (!(range.start_deg <= range.stop_deg)) throw InputError("", 0, option, "start must be <= stop", text);
-  if (!(range.start_deg >= -90.0 && range.stop_deg <= 90.0)) {
-    throw InputError("", 0, option, "angles of attack must lie in [-90, 90] deg", text);
+  if (!(range.step > 0.0)) throw InputError("", 0, option, "step must be > 0", text);
+  if (!(range.start <= range.stop)) throw InputError("", 0, option, "start must be <= stop", text);
+  if (!(range.start >= min && range.stop <= max)) {
+    std::ostringstream bounds;
+    bounds << "values must lie in [" << min << ", " << max << "] " << unit;
+    throw InputError("", 0, option, bounds.str(), text);
   }
-  if ((range.stop_deg - range.start_deg) / range.step_deg > 1e5) {
-    throw InputError("", 0, option, "more than 100000 angles", text);
-  }
+  if ((range.stop - range.start) / range.step > 1e5) throw InputError("", 0, option, "more than 100000 values", text);
   return range;
+}
+
+AlphaRange parse_alpha_range(const std::string& text, const std::string& option) {
+  const NumberRange r = parse_range(text, option, -90.0, 90.0, "deg");
+  return AlphaRange{r.start, r.stop, r.step};
 }
 
 }  // namespace aerobat::cli

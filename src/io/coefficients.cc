@@ -4,6 +4,9 @@
 
 #include <cstdio>
 
+#include "aerobat/error.h"
+#include "aerobat/io/yaml_reader.h"
+
 namespace aerobat::io {
 
 namespace {
@@ -93,6 +96,95 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
   y << YAML::EndMap;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
+}
+
+namespace {
+
+constexpr const char* kFormat = "aerobat-coefficients/1";
+
+double non_negative(const yaml::Field& field) {
+  const double value = yaml::finite(field);
+  if (!(value >= 0.0)) field.fail("must be >= 0");
+  return value;
+}
+
+aero::Strip read_strip(const yaml::Field& field, geometry::PlateKind plate) {
+  const yaml::Map map(field, {"surface", "span_m", "width_m", "chord_m", "x_quarter_chord_m", "offset_m", "k_F",
+                              "wake_fraction"});
+  aero::Strip s;
+  s.plate = plate;
+  s.surface = yaml::name(map.required("surface"));
+  s.span_m = yaml::finite(map.required("span_m"));
+  s.width_m = yaml::positive(map.required("width_m"));
+  s.chord_m = yaml::positive(map.required("chord_m"));
+  s.x_quarter_chord_m = yaml::finite(map.required("x_quarter_chord_m"));
+  s.offset_m = yaml::finite(map.required("offset_m"));
+  s.k_F = non_negative(map.required("k_F"));
+  s.k_cl = 0.5 * s.k_F;
+  const yaml::Field wake = map.required("wake_fraction");
+  s.wake_fraction = non_negative(wake);
+  if (!(s.wake_fraction <= 1.0)) wake.fail("must be in [0, 1]");
+  return s;
+}
+
+void read_plate_strips(const yaml::Field& field, geometry::PlateKind plate, std::vector<aero::Strip>& out) {
+  // The fit statistics are for people; only the strips feed the models.
+  const yaml::Map map(field, {"area_m2", "span_m", "k_CL", "k_CL_least_squares", "k_CL_standard_error",
+                              "fit_rms_residual", "fit_angles", "angles_resolution_dependent", "angles_unconverged",
+                              "k_F", "K_total_kg_m", "K_out_of_wake_kg_m", "K_in_wake_kg_m", "strips"});
+  for (const yaml::Field& strip : yaml::sequence(map.required("strips"), 1, "strips")) {
+    out.push_back(read_strip(strip, plate));
+  }
+}
+
+}  // namespace
+
+aero::AerodynamicConstants parse_coefficients(const std::string& text, const std::string& source) {
+  const yaml::Field root(yaml::load_document(text, source, "format", "a coefficients file"), "", source);
+  const yaml::Map map(root, {"format", "planform", "air_density_kg_m3", "solver", "simple_model", "plates"});
+  const yaml::Field format = map.required("format");
+  if (yaml::name(format) != kFormat) format.fail(std::string("unsupported format; expected ") + kFormat);
+
+  aero::AerodynamicConstants c;
+  const yaml::Map planform(map.required("planform"), {"aircraft", "file", "fingerprint"});
+  c.aircraft = yaml::name(planform.required("aircraft"));
+  const yaml::Field fingerprint = planform.required("fingerprint");
+  const std::string hex_text = yaml::name(fingerprint);
+  std::size_t used = 0;
+  try {
+    c.planform_fingerprint = std::stoull(hex_text, &used, 16);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != hex_text.size() || hex_text.size() != 16) fingerprint.fail("expected 16 hexadecimal digits");
+  c.air_density_kg_m3 = yaml::positive(map.required("air_density_kg_m3"));
+
+  const yaml::Map simple(map.required("simple_model"), {"k_h_kg_m", "k_hp_kg_m", "k_v_kg_m", "k_vp_kg_m"});
+  c.simple.k_h_kg_m = non_negative(simple.required("k_h_kg_m"));
+  c.simple.k_hp_kg_m = non_negative(simple.required("k_hp_kg_m"));
+  c.simple.k_v_kg_m = non_negative(simple.required("k_v_kg_m"));
+  c.simple.k_vp_kg_m = non_negative(simple.required("k_vp_kg_m"));
+
+  const yaml::Map plates(map.required("plates"), {"horizontal", "vertical"});
+  read_plate_strips(plates.required("horizontal"), geometry::PlateKind::kHorizontal, c.strips);
+  if (const auto vertical = plates.optional("vertical")) {
+    read_plate_strips(*vertical, geometry::PlateKind::kVertical, c.strips);
+  }
+  return c;
+}
+
+aero::AerodynamicConstants load_coefficients(const std::string& path) {
+  return parse_coefficients(yaml::read_text_file(path), path);
+}
+
+void check_coefficients_match(const aero::AerodynamicConstants& c, const geometry::Planform& planform,
+                              const std::string& source) {
+  if (c.planform_fingerprint == planform.fingerprint()) return;
+  throw InputError(source, 0, "planform.fingerprint",
+                   "coefficients were computed for '" + c.aircraft + "' (fingerprint " + hex(c.planform_fingerprint) +
+                       "), not for this planform '" + planform.name + "' (" + hex(planform.fingerprint()) +
+                       "); rerun 'aerobat fit' on it",
+                   hex(c.planform_fingerprint));
 }
 
 }  // namespace aerobat::io

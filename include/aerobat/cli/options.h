@@ -6,6 +6,17 @@
 
 namespace aerobat::cli {
 
+/// A range of values "start:stop:step" (stop included) or one value "a", in the option's unit.
+struct NumberRange {
+  double start = 0.0, stop = 0.0, step = 1.0;
+  std::vector<double> values() const;
+};
+
+/// @throws aerobat::InputError naming `option` and the text for malformed numbers, NaN/inf, step <= 0,
+///         start > stop, values outside [min, max] (`unit` is used in that message), or > 100000 values.
+NumberRange parse_range(const std::string& text, const std::string& option, double min, double max,
+                        const std::string& unit);
+
 /// An angle range in degrees, "start:stop:step" (stop included) or one angle "a".
 struct AlphaRange {
   double start_deg = 0.0, stop_deg = 90.0, step_deg = 1.0;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/fit.h"
 #include "aerobat/geometry/planform.h"
 
@@ -20,5 +21,16 @@ struct FitProvenance {
 /// YAML text of the coefficients file.
 std::string coefficients_yaml(const geometry::Planform& planform, const std::vector<aero::PlateCoefficients>& plates,
                               const FitProvenance& provenance);
+
+/// Reads a coefficients file (the constants the flight models need; the fit statistics are not read).
+/// @throws aerobat::InputError naming file, line, field and value for missing or malformed entries,
+///         negative constants, an unknown format version.
+aero::AerodynamicConstants load_coefficients(const std::string& path);
+aero::AerodynamicConstants parse_coefficients(const std::string& yaml_text, const std::string& source_name);
+
+/// @throws aerobat::InputError if `constants` were computed for a different planform than `planform`
+///         (fingerprint mismatch), naming both aircraft and the file to regenerate.
+void check_coefficients_match(const aero::AerodynamicConstants& constants, const geometry::Planform& planform,
+                              const std::string& coefficients_source);
 
 }  // namespace aerobat::io

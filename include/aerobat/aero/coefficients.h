@@ -1,0 +1,37 @@
+// The aerodynamic constants the flight models consume: what a coefficients file holds (written by
+// `aerobat fit`, read by io/coefficients_reader.h), independent of how it was produced.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aerobat/aero/fit.h"
+
+namespace aerobat::aero {
+
+/// k_h, k_hp, k_v, k_vp of eqs. 2.11-2.12 [kg/m]: (rho/2) S k_F of each plate's part outside / inside
+/// the propeller wake, at the planform's air density.
+struct SimpleModelConstants {
+  double k_h_kg_m = 0.0;
+  double k_hp_kg_m = 0.0;
+  double k_v_kg_m = 0.0;
+  double k_vp_kg_m = 0.0;
+};
+
+struct AerodynamicConstants {
+  std::string aircraft;
+  std::uint64_t planform_fingerprint = 0;  ///< geometry::Planform::fingerprint() of the source planform
+  double air_density_kg_m3 = 0.0;
+  SimpleModelConstants simple;
+  std::vector<Strip> strips;  ///< both plates' strips, for the finite-section model (eq. 2.15)
+};
+
+/// Collects the fitted plates (horizontal and optional vertical) into the constants the models use.
+AerodynamicConstants collect_constants(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates);
+
+/// Runs the planform's own lifting-line sweep (newton solver, its stations and section law, alpha
+/// 0:90:1 deg) and fits it: what `aerobat fit` writes, computed in memory.
+AerodynamicConstants compute_constants(const geometry::Planform& planform);
+
+}  // namespace aerobat::aero

@@ -1,0 +1,71 @@
+// Aerodynamic force models of the vehicle: the thesis's simple model (eqs. 2.7-2.14) and the
+// finite-section strip model (eq. 2.15). Both return the aerodynamic wrench about the CG in B; thrust
+// and gravity are added by the vehicle (vehicle.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "aerobat/aero/coefficients.h"
+
+namespace aerobat::dynamics {
+
+/// Force and moment about the CG, in body axes.
+struct Wrench {
+  Eigen::Vector3d force_B_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_B_Nm = Eigen::Vector3d::Zero();
+};
+
+class AeroModel {
+ public:
+  virtual ~AeroModel() = default;
+  /// @param v_B_mps   CG velocity relative to the air, body axes [m/s]
+  /// @param w_B_radps body angular velocity [rad/s]
+  /// @param wake_mps  propeller far-wake increment along +x_B [m/s] (propeller.h)
+  virtual Wrench wrench(const Eigen::Vector3d& v_B_mps, const Eigen::Vector3d& w_B_radps, double wake_mps) const = 0;
+  virtual const char* name() const = 0;
+};
+
+/// Eqs. 2.11-2.12: F_z = -(k_h v_h + k_hp v_hp) v_z, F_y = -(k_v v_v + k_vp v_vp) v_y, with the
+/// in-plane speeds of eqs. 2.7-2.10; no aerodynamic moment and no dependence on w (the thesis's
+/// assumptions).
+class SimpleModel final : public AeroModel {
+ public:
+  explicit SimpleModel(const aero::SimpleModelConstants& k) : k_(k) {}
+  Wrench wrench(const Eigen::Vector3d& v_B_mps, const Eigen::Vector3d& w_B_radps, double wake_mps) const override;
+  const char* name() const override { return "simple"; }
+  const aero::SimpleModelConstants& constants() const { return k_; }
+
+ private:
+  aero::SimpleModelConstants k_;
+};
+
+struct FiniteSectionOptions {
+  bool angular_velocity_term = true;  ///< include w x p_i in each strip's velocity
+  bool wake_term = true;              ///< add the propeller wake to the strips inside it
+};
+
+/// Eq. 2.15: each strip i (quarter-chord point p_i relative to the CG, chord c_i, width dy_i, sectional
+/// constant k_F,i from the lifting line) sees v_i = v + w x p_i + I(p_i) [v_p, 0, 0] and carries the
+/// flat-plate force (rho/2) c_i dy_i k_F,i |v_i in plane| v_i,n normal to its plate; forces and moments
+/// p_i x F_i are summed about the CG. A strip partly inside the wake is split by its wake fraction.
+class FiniteSectionModel final : public AeroModel {
+ public:
+  /// @param cg_B_m CG position in B from the planform's reference point (strip positions are given from it)
+  FiniteSectionModel(const aero::AerodynamicConstants& constants, const Eigen::Vector3d& cg_B_m,
+                     FiniteSectionOptions options = {});
+  Wrench wrench(const Eigen::Vector3d& v_B_mps, const Eigen::Vector3d& w_B_radps, double wake_mps) const override;
+  const char* name() const override { return "finite_section"; }
+  int strip_count() const { return static_cast<int>(K_.size()); }
+  const FiniteSectionOptions& options() const { return options_; }
+
+ private:
+  FiniteSectionOptions options_;
+  // Structure of arrays for the hot loop; horizontal strips first, then vertical.
+  int horizontal_count_ = 0;
+  Eigen::Matrix3Xd p_B_m_;       ///< quarter-chord points relative to the CG
+  std::vector<double> K_;        ///< (rho/2) c dy k_F [kg/m]
+  std::vector<double> in_wake_;  ///< wake fraction
+};
+
+}  // namespace aerobat::dynamics

@@ -1,0 +1,60 @@
+// The vehicle: rigid body with the propeller's angular momentum (eqs. 3.4-3.6), thrust along +x_B, an
+// aerodynamic model, gravity, and an ideal moment actuator with optional saturation.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+
+#include "aerobat/dynamics/aero_model.h"
+#include "aerobat/dynamics/propeller.h"
+#include "aerobat/dynamics/state.h"
+#include "aerobat/geometry/planform.h"
+
+namespace aerobat::dynamics {
+
+struct VehicleOptions {
+  WakeModel wake = WakeModel::kStatic;
+  bool gyroscopic = true;            ///< include J_r w_r in eq. 3.6
+  bool saturate_thrust = false;      ///< clamp thrust to [0, max_thrust_N] of the planform
+  std::optional<Eigen::Vector3d> max_moment_B_Nm;  ///< clamp each body-moment component to +-limit
+};
+
+class Vehicle {
+ public:
+  /// @throws InputError if the planform lacks mass properties or a propeller, or if `aero` is null.
+  Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroModel> aero, VehicleOptions options = {});
+
+  /// Time derivative of the state under the (saturated) inputs.
+  /// @throws InputError naming the offending part if the state or inputs are not finite.
+  StateDerivative derivative(const RigidBodyState& state, const Inputs& inputs) const;
+
+  /// Aerodynamic plus thrust wrench about the CG in B (gravity excluded), after saturation.
+  Wrench applied_wrench(const RigidBodyState& state, const Inputs& inputs) const;
+  /// Inputs after the configured saturation.
+  Inputs saturate(const Inputs& inputs) const;
+
+  double mass_kg() const { return mass_kg_; }
+  const Eigen::Matrix3d& inertia_B_kg_m2() const { return J_; }
+  const PropellerModel& propeller() const { return propeller_; }
+  const AeroModel& aero() const { return *aero_; }
+  const VehicleOptions& options() const { return options_; }
+  /// Weight [N] = m g.
+  double weight_N() const { return mass_kg_ * kStandardGravity_mps2; }
+
+ private:
+  double mass_kg_ = 0.0;
+  Eigen::Matrix3d J_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d J_inverse_ = Eigen::Matrix3d::Identity();
+  PropellerModel propeller_;
+  std::shared_ptr<const AeroModel> aero_;
+  VehicleOptions options_;
+};
+
+/// Adds h * derivative to the state (the quaternion is not renormalised: integrators do that).
+RigidBodyState advance(const RigidBodyState& state, const StateDerivative& d, double h);
+
+/// Kinematic part shared by every model: p' = R v and q' = q (0, w) / 2.
+void kinematics(const RigidBodyState& state, StateDerivative& d);
+
+}  // namespace aerobat::dynamics

@@ -1,0 +1,36 @@
+#include "aerobat/aero/coefficients.h"
+
+#include "aerobat/aero/sweep.h"
+
+namespace aerobat::aero {
+
+AerodynamicConstants collect_constants(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates) {
+  AerodynamicConstants out;
+  out.aircraft = planform.name;
+  out.planform_fingerprint = planform.fingerprint();
+  out.air_density_kg_m3 = planform.air_density_kg_m3;
+  for (const PlateCoefficients& p : plates) {
+    if (p.plate == geometry::PlateKind::kHorizontal) {
+      out.simple.k_h_kg_m = p.K_out_wake_kg_m;
+      out.simple.k_hp_kg_m = p.K_in_wake_kg_m;
+    } else {
+      out.simple.k_v_kg_m = p.K_out_wake_kg_m;
+      out.simple.k_vp_kg_m = p.K_in_wake_kg_m;
+    }
+    out.strips.insert(out.strips.end(), p.strips.begin(), p.strips.end());
+  }
+  return out;
+}
+
+AerodynamicConstants compute_constants(const geometry::Planform& planform) {
+  PlanformSweepRequest request;
+  request.section_law = planform.solver.section_law;
+  request.stations = planform.solver.stations;
+  request.regularised_terms = planform.solver.regularised_terms;
+  for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * 3.14159265358979323846 / 180.0);
+  std::vector<PlateCoefficients> plates;
+  for (const PlateSweep& s : sweep_planform(planform, request)) plates.push_back(fit_plate(planform, *s.plate, s.solutions));
+  return collect_constants(planform, plates);
+}
+
+}  // namespace aerobat::aero

@@ -1,0 +1,188 @@
+// `aerobat trim` and `aerobat forces`: planform + coefficients -> flight models -> CSV.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "aerobat/aero/coefficients.h"
+#include "aerobat/cli/options.h"
+#include "aerobat/dynamics/trim.h"
+#include "aerobat/error.h"
+#include "aerobat/io/coefficients.h"
+#include "aerobat/io/files.h"
+#include "commands.h"
+
+namespace aerobat::cli {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+std::string number(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+void add_model_options(CLI::App& cmd, ModelArgs& a) {
+  cmd.add_option("planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
+  cmd.add_option("--coefficients", a.coefficients,
+                 "coefficients file from 'aerobat fit' (default: fit the planform in memory)");
+  cmd.add_option("--wake", a.wake, "propeller wake: static (thesis eq. 2.13) or momentum (free-stream corrected)")
+      ->check(CLI::IsMember({"static", "momentum"}))
+      ->capture_default_str();
+  cmd.add_option("-o,--output", a.output, "output CSV file (default: standard output)");
+}
+
+/// The planform and its constants, from the file if given (checked against the planform), else fitted.
+struct Models {
+  geometry::Planform planform;
+  aero::AerodynamicConstants constants;
+  std::string source;
+  dynamics::VehicleOptions options;
+};
+
+Models load_models(const ModelArgs& a) {
+  Models m;
+  m.planform = geometry::load_planform(a.planform);
+  if (a.coefficients.empty()) {
+    m.constants = aero::compute_constants(m.planform);
+    m.source = "fitted in memory (newton, " + std::to_string(m.planform.solver.stations) + " stations, 0:90:1 deg)";
+  } else {
+    m.constants = io::load_coefficients(a.coefficients);
+    io::check_coefficients_match(m.constants, m.planform, a.coefficients);
+    m.source = a.coefficients;
+  }
+  m.options.wake = a.wake == "momentum" ? dynamics::WakeModel::kMomentum : dynamics::WakeModel::kStatic;
+  return m;
+}
+
+dynamics::Vehicle make_vehicle(const Models& m, std::shared_ptr<const dynamics::AeroModel> aero) {
+  return dynamics::Vehicle(m.planform, std::move(aero), m.options);
+}
+
+std::shared_ptr<const dynamics::AeroModel> finite_section(const Models& m, bool omega, bool wake) {
+  dynamics::FiniteSectionOptions o;
+  o.angular_velocity_term = omega;
+  o.wake_term = wake;
+  return std::make_shared<dynamics::FiniteSectionModel>(m.constants, m.planform.mass ? m.planform.mass->cg_B_m
+                                                                                     : Eigen::Vector3d::Zero(), o);
+}
+
+void emit(const std::string& csv, const std::string& output, std::ostream& out) {
+  if (output.empty()) {
+    out << csv;
+  } else {
+    io::write_file_atomically(output, csv);
+  }
+}
+
+}  // namespace
+
+void add_trim_command(CLI::App& app, TrimArgs& a) {
+  CLI::App* cmd = app.add_subcommand("trim", "level-flight and hover trims of the simple and finite-section models");
+  add_model_options(*cmd, a);
+  cmd->add_option("--speed", a.speed, "airspeeds in m/s, start:stop:step (0 = hover)")->capture_default_str();
+}
+
+int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
+  const NumberRange speeds = parse_range(a.speed, "--speed", 0.0, 200.0, "m/s");
+  const Models m = load_models(a);
+  const std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>> models[] = {
+      {"simple", std::make_shared<dynamics::SimpleModel>(m.constants.simple)},
+      {"finite_section", finite_section(m, true, true)}};
+  std::ostringstream csv;
+  csv << "model,speed_mps,found,feasible,alpha_deg,thrust_N,residual_N,moment_x_required_Nm,"
+         "moment_y_required_Nm,moment_z_required_Nm,iterations,note\n";
+  std::ostringstream summary;
+  summary << m.planform.name << ": trims with coefficients " << m.source << ", " << to_string(m.options.wake)
+          << " wake, weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
+  for (const auto& [name, aero] : models) {
+    const dynamics::Vehicle vehicle = make_vehicle(m, aero);
+    const std::vector<dynamics::TrimPoint> points = dynamics::trim_sweep(vehicle, speeds.values());
+    for (const dynamics::TrimPoint& p : points) {
+      csv << name << ',' << number(p.speed_mps) << ',' << p.found << ',' << p.feasible << ','
+          << number(p.alpha_rad * kDegPerRad) << ',' << number(p.thrust_N) << ',' << number(p.residual_N) << ','
+          << number(p.moment_required_B_Nm.x()) << ',' << number(p.moment_required_B_Nm.y()) << ','
+          << number(p.moment_required_B_Nm.z()) << ',' << p.iterations << ",\"" << p.note << "\"\n";
+      if (!p.feasible) {
+        summary << "  " << name << " at " << number(p.speed_mps) << " m/s: " << p.note << "\n";
+      }
+    }
+    const dynamics::TrimPoint hover = dynamics::trim_hover(vehicle);
+    summary << "  " << name << ": hover thrust " << number(hover.thrust_N) << " N (max "
+            << number(vehicle.propeller().max_thrust_N()) << " N), " << points.size() << " speeds, "
+            << std::count_if(points.begin(), points.end(), [](const auto& p) { return p.feasible; }) << " feasible\n";
+  }
+  emit(csv.str(), a.output, out);
+  (a.output.empty() ? err : out) << summary.str();
+  if (!a.output.empty()) out << "wrote " << a.output << "\n";
+  return 0;
+}
+
+void add_forces_command(CLI::App& app, ForcesArgs& a) {
+  CLI::App* cmd = app.add_subcommand(
+      "forces", "open-loop fidelity map: simple vs finite-section forces and moments over a grid of flow states");
+  add_model_options(*cmd, a);
+  cmd->add_option("--speed", a.speed_mps, "airspeed of the CG [m/s]")->check(CLI::Range(0.0, 200.0))->capture_default_str();
+  cmd->add_option("--alpha", a.alpha, "angles of attack in deg, start:stop:step")->capture_default_str();
+  cmd->add_option("--beta", a.beta, "sideslip angles in deg, start:stop:step")->capture_default_str();
+  cmd->add_option("--rate", a.rate, "body rates p, q, r in rad/s, start:stop:step (every combination)")
+      ->capture_default_str();
+  cmd->add_option("--thrust", a.thrust, "thrusts in N, start:stop:step")->capture_default_str();
+}
+
+int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
+  const std::vector<double> alphas = parse_range(a.alpha, "--alpha", -180.0, 180.0, "deg").values();
+  const std::vector<double> betas = parse_range(a.beta, "--beta", -90.0, 90.0, "deg").values();
+  const std::vector<double> rates = parse_range(a.rate, "--rate", -100.0, 100.0, "rad/s").values();
+  const std::vector<double> thrusts = parse_range(a.thrust, "--thrust", 0.0, 1e4, "N").values();
+  const Models m = load_models(a);
+  const dynamics::PropellerModel propeller = dynamics::PropellerModel::from_planform(m.planform, m.options.wake);
+  const std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>> models[] = {
+      {"simple", std::make_shared<dynamics::SimpleModel>(m.constants.simple)},
+      {"fs", finite_section(m, true, true)},
+      {"fs_no_omega", finite_section(m, false, true)},
+      {"fs_no_wake", finite_section(m, true, false)}};
+  std::ostringstream csv;
+  csv << "alpha_deg,beta_deg,p_radps,q_radps,r_radps,thrust_N,wake_mps";
+  for (const auto& [name, aero] : models) {
+    for (const char* c : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) csv << ',' << name << '_' << c;
+  }
+  csv << ",dF_fs_minus_simple_N,dM_fs_minus_simple_Nm\n";
+  long rows = 0;
+  for (double alpha_deg : alphas) {
+    for (double beta_deg : betas) {
+      const double al = alpha_deg / kDegPerRad, be = beta_deg / kDegPerRad;
+      const Eigen::Vector3d v(a.speed_mps * std::cos(al) * std::cos(be), a.speed_mps * std::sin(be),
+                              a.speed_mps * std::sin(al) * std::cos(be));
+      for (double p : rates) for (double q : rates) for (double r : rates) {
+        const Eigen::Vector3d w(p, q, r);
+        for (double T : thrusts) {
+          const double wake = propeller.wake_velocity_mps(T, v.x());
+          csv << number(alpha_deg) << ',' << number(beta_deg) << ',' << number(p) << ',' << number(q) << ','
+              << number(r) << ',' << number(T) << ',' << number(wake);
+          dynamics::Wrench simple, fs;
+          for (const auto& [name, aero] : models) {
+            const dynamics::Wrench wr = aero->wrench(v, w, wake);
+            if (std::string(name) == "simple") simple = wr;
+            if (std::string(name) == "fs") fs = wr;
+            for (int k = 0; k < 3; ++k) csv << ',' << number(wr.force_B_N[k]);
+            for (int k = 0; k < 3; ++k) csv << ',' << number(wr.moment_B_Nm[k]);
+          }
+          csv << ',' << number((fs.force_B_N - simple.force_B_N).norm()) << ','
+              << number((fs.moment_B_Nm - simple.moment_B_Nm).norm()) << '\n';
+          ++rows;
+        }
+      }
+    }
+  }
+  emit(csv.str(), a.output, out);
+  std::ostream& summary = a.output.empty() ? err : out;
+  summary << m.planform.name << ": " << rows << " flow states at " << number(a.speed_mps)
+          << " m/s, coefficients " << m.source << "\n";
+  if (!a.output.empty()) summary << "wrote " << a.output << "\n";
+  return 0;
+}
+
+}  // namespace aerobat::cli

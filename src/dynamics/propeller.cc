@@ -1,0 +1,57 @@
+#include "aerobat/dynamics/propeller.h"
+
+#include <cmath>
+
+#include "aerobat/error.h"
+
+namespace aerobat::dynamics {
+
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+}
+
+const char* to_string(WakeModel model) { return model == WakeModel::kStatic ? "static" : "momentum"; }
+
+PropellerModel PropellerModel::from_planform(const geometry::Planform& planform, WakeModel wake) {
+  if (!planform.propeller) {
+    throw InputError(planform.source_file, 0, "propeller", "the flight models need a propeller section");
+  }
+  const geometry::Propeller& p = *planform.propeller;
+  PropellerModel model;
+  model.air_density_kg_m3_ = planform.air_density_kg_m3;
+  model.disc_area_m2_ = p.disc_area_m2();
+  model.diameter_m_ = p.diameter_m;
+  model.max_thrust_N_ = p.max_thrust_N;
+  model.wake_ = wake;
+  if (p.rotor_inertia_kg_m2) {
+    model.rotor_inertia_kg_m2_ = *p.rotor_inertia_kg_m2;
+    model.rotor_inertia_source_ = "planform";
+  } else if (p.mass_kg) {
+    // A two-bladed propeller as a uniform rod of its diameter about its centre: m D^2 / 12. Real blades
+    // taper outward, so this overestimates by up to about 30 %; documented in docs/flight-models.md.
+    model.rotor_inertia_kg_m2_ = *p.mass_kg * p.diameter_m * p.diameter_m / 12.0;
+    model.rotor_inertia_source_ = "estimated from mass (m D^2 / 12)";
+  } else {
+    model.rotor_inertia_source_ = "unknown (gyroscopic term off)";
+  }
+  return model;
+}
+
+double PropellerModel::wake_velocity_mps(double thrust_N, double vx) const {
+  if (!(thrust_N > 0.0)) return 0.0;
+  const double induced_squared = 2.0 * thrust_N / (air_density_kg_m3_ * disc_area_m2_);
+  if (wake_ == WakeModel::kMomentum && vx > 0.0) return -vx + std::sqrt(vx * vx + induced_squared);
+  return std::sqrt(induced_squared);  // eq. 2.13
+}
+
+double PropellerModel::rotor_speed_radps(double thrust_N) const {
+  if (!(thrust_N > 0.0)) return 0.0;
+  const double d2 = diameter_m_ * diameter_m_;
+  return kTwoPi * std::sqrt(thrust_N / (thrust_coefficient_ * air_density_kg_m3_ * d2 * d2));
+}
+
+Eigen::Vector3d PropellerModel::rotor_angular_momentum_B(double thrust_N) const {
+  return {rotor_inertia_kg_m2_ * rotor_speed_radps(thrust_N), 0.0, 0.0};
+}
+
+}  // namespace aerobat::dynamics

@@ -1,0 +1,97 @@
+#include "aerobat/dynamics/vehicle.h"
+
+#include <cmath>
+
+#include "aerobat/error.h"
+
+namespace aerobat::dynamics {
+
+namespace {
+
+void require_finite(const Eigen::Vector3d& v, const char* field) {
+  if (!v.allFinite()) {
+    throw InputError("", 0, field, "must be finite",
+                     "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]");
+  }
+}
+
+}  // namespace
+
+bool RigidBodyState::valid() const {
+  return p_I_m.allFinite() && q_IB.coeffs().allFinite() && v_B_mps.allFinite() && w_B_radps.allFinite() &&
+         std::abs(q_IB.norm() - 1.0) < 1e-6;
+}
+
+Vehicle::Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroModel> aero, VehicleOptions options)
+    : propeller_(PropellerModel::from_planform(planform, options.wake)), aero_(std::move(aero)), options_(options) {
+  if (!planform.mass) {
+    throw InputError(planform.source_file, 0, "mass_properties", "the flight models need mass properties");
+  }
+  AEROBAT_ASSERT(aero_ != nullptr, "Vehicle needs an aerodynamic model");
+  mass_kg_ = planform.mass->mass_kg;
+  J_ = planform.mass->inertia_B_kg_m2;
+  J_inverse_ = J_.inverse();
+  if (options_.max_moment_B_Nm && !((options_.max_moment_B_Nm->array() > 0.0).all())) {
+    throw InputError("", 0, "max_moment_B_Nm", "every moment limit must be > 0");
+  }
+}
+
+Inputs Vehicle::saturate(const Inputs& in) const {
+  Inputs out = in;
+  if (options_.saturate_thrust) out.thrust_N = std::clamp(in.thrust_N, 0.0, propeller_.max_thrust_N());
+  if (options_.max_moment_B_Nm) {
+    out.moment_B_Nm = in.moment_B_Nm.cwiseMax(-*options_.max_moment_B_Nm).cwiseMin(*options_.max_moment_B_Nm);
+  }
+  return out;
+}
+
+Wrench Vehicle::applied_wrench(const RigidBodyState& s, const Inputs& in) const {
+  const Inputs u = saturate(in);
+  const double wake = propeller_.wake_velocity_mps(u.thrust_N, s.v_B_mps.x());
+  Wrench w = aero_->wrench(s.v_B_mps, s.w_B_radps, wake);
+  w.force_B_N.x() += u.thrust_N;  // eq. 2.14
+  w.moment_B_Nm += u.moment_B_Nm;
+  return w;
+}
+
+void kinematics(const RigidBodyState& s, StateDerivative& d) {
+  d.p_dot_I_mps = s.q_IB * s.v_B_mps;  // p' = R v
+  const Eigen::Quaterniond w(0.0, s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z());
+  const Eigen::Quaterniond q_dot = s.q_IB * w;  // q' = q (0, w) / 2, i.e. R' = R hat(w)
+  d.q_dot = 0.5 * Eigen::Vector4d(q_dot.w(), q_dot.x(), q_dot.y(), q_dot.z());
+}
+
+StateDerivative Vehicle::derivative(const RigidBodyState& s, const Inputs& in) const {
+  require_finite(s.p_I_m, "state.p_I_m");
+  require_finite(s.v_B_mps, "state.v_B_mps");
+  require_finite(s.w_B_radps, "state.w_B_radps");
+  if (!s.q_IB.coeffs().allFinite() || !(std::abs(s.q_IB.norm() - 1.0) < 1e-6)) {
+    throw InputError("", 0, "state.q_IB", "must be a finite unit quaternion", std::to_string(s.q_IB.norm()));
+  }
+  if (!std::isfinite(in.thrust_N)) throw InputError("", 0, "inputs.thrust_N", "must be finite", std::to_string(in.thrust_N));
+  require_finite(in.moment_B_Nm, "inputs.moment_B_Nm");
+
+  StateDerivative d;
+  kinematics(s, d);
+  const Wrench w = applied_wrench(s, in);
+  const Eigen::Vector3d gravity_B = s.q_IB.conjugate() * Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2);
+  // Eq. 3.4: m v' = -w x m v + F.
+  d.v_dot_B_mps2 = -s.w_B_radps.cross(s.v_B_mps) + w.force_B_N / mass_kg_ + gravity_B;
+  // Eq. 3.6: J w' = -w x (J w + J_r w_r) + M, with the rotor's angular momentum along +x_B.
+  Eigen::Vector3d H = J_ * s.w_B_radps;
+  if (options_.gyroscopic) H += propeller_.rotor_angular_momentum_B(saturate(in).thrust_N);
+  d.w_dot_B_radps2 = J_inverse_ * (-s.w_B_radps.cross(H) + w.moment_B_Nm);
+  return d;
+}
+
+RigidBodyState advance(const RigidBodyState& s, const StateDerivative& d, double h) {
+  RigidBodyState out;
+  out.p_I_m = s.p_I_m + h * d.p_dot_I_mps;
+  out.q_IB = Eigen::Quaterniond(s.q_IB.w() + h * d.q_dot[0], s.q_IB.x() + h * d.q_dot[1], s.q_IB.y() + h * d.q_dot[2],
+                                s.q_IB.z() + h * d.q_dot[3]);
+  out.v_B_mps = s.v_B_mps + h * d.v_dot_B_mps2;
+  out.w_B_radps = s.w_B_radps + h * d.w_dot_B_radps2;
+  return out;
+}
+
+}  // namespace aerobat::dynamics
