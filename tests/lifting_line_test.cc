@@ -221,7 +221,7 @@ TEST(ResolutionCheck, WholeSweepCompletesForEveryBundledPlanform) {
 // --- Thesis solver (algorithm A.1) --------------------------------------------------------------
 
 TEST(ThesisSolver, ConvergesOnTheEllipticWingAndApproachesTheExactAnswerAsStationsIncrease) {
-  constexpr double kFinalRelativeError = 0.02;  // measured 1.5 % at 401 stations (docs/lifting-line.md)
+  constexpr double kFinalRelativeError = 0.02;  // measured 1.7 % at 401 stations (docs/lifting-line.md)
   const geometry::Planform planform = shipped_planform("elliptic_ar8");
   FlatPlateLaw law;
   const double exact = elliptic_wing_flat_plate(deg(10), planform.horizontal.aspect_ratio()).CL;

@@ -55,7 +55,7 @@ SinTwoAlphaFit fit_sin_two_alpha(const std::vector<double>& alphas, const std::v
   int usable = 0;
   for (double a : alphas) usable += std::abs(std::sin(2.0 * a)) > 1e-12;
   if (usable < 2) {
-    throw InputError("", 0, "alpha", "the fit of C_L = k sin 2a needs at least 2 angles strictly between 0 and 90 deg",
+    throw InputError("", 0, "--alpha", "the fit of C_L = k sin 2a needs at least 2 angles strictly between 0 and 90 deg",
                      std::to_string(usable) + " usable");
   }
   SinTwoAlphaFit fit;
@@ -109,27 +109,35 @@ PlateCoefficients fit_plate(const geometry::Planform& planform, const geometry::
   out.area_m2 = plate.area_m2();
   out.span_m = plate.span_m();
 
+  // Only converged answers (regularised ones included) enter the fit; the rest are counted.
+  std::vector<const PlateSolution*> used;
   std::vector<double> alphas, CL;
   for (const PlateSolution& s : sweep) {
+    out.angles_flagged += s.resolution_dependent;
+    if (!s.converged() || s.cl.size() != s.stations.size()) {
+      ++out.angles_unconverged;
+      continue;
+    }
+    used.push_back(&s);
     alphas.push_back(s.alpha_rad);
     CL.push_back(s.CL);
-    out.angles_flagged += s.resolution_dependent;
-    out.angles_unconverged += !s.converged();
   }
   out.fit = fit_sin_two_alpha(alphas, CL);
   out.k_F = 2.0 * out.fit.k_closed_form;  // C_L = C_N cos a for a flat plate, so k_F = 2 k (sec. A.2)
   const double rho = planform.air_density_kg_m3;
-  out.K_total_kg_m = 0.5 * rho * out.area_m2 * out.k_F;  // q S k_F sin a = (rho/2) S k_F V v_n (eq. 2.11)
 
   // Per-station constants: the same fit on each station's c_l. Because the whole-plate C_L is the
   // weighted sum of the sections' c_l and the fit is linear, sum_i w_i c_i k_i = S k exactly.
-  const SpanStations& st = sweep.front().stations;
+  const SpanStations& st = used.front()->stations;
   const auto [wake_lo, wake_hi] = wake_interval(planform, plate);
-  double K_in = 0.0;
+  // K = (rho/2) S k_F (q S k_F sin a = (rho/2) S k_F V v_n, eq. 2.11), summed over the strips so that
+  // the simple model is exactly the finite-section model without rotation; with the newton solver's
+  // quadrature the sum equals rho S k to rounding.
+  double K_in = 0.0, K_total = 0.0;
   for (int i = 0; i < st.size(); ++i) {
     std::vector<double> cl_i;
     cl_i.reserve(sweep.size());
-    for (const PlateSolution& s : sweep) cl_i.push_back(s.cl[i]);
+    for (const PlateSolution* s : used) cl_i.push_back(s->cl[i]);
     const double k_i = fit_sin_two_alpha_closed_form(alphas, cl_i);
     const double lo = st.s_m[i] - 0.5 * st.weight_m[i], hi = st.s_m[i] + 0.5 * st.weight_m[i];
     const double overlap = std::max(0.0, std::min(hi, wake_hi) - std::max(lo, wake_lo));
@@ -149,12 +157,15 @@ PlateCoefficients fit_plate(const geometry::Planform& planform, const geometry::
       strip.k_F = 2.0 * k_i;
       strip.wake_fraction = fraction;
       // Strip force q w c k_F sin a = (rho/2) w c k_F V v_n: its share of K (eq. 2.15 per strip).
-      K_in += 0.5 * rho * strip.width_m * strip.chord_m * strip.k_F * fraction;
+      const double K_strip = 0.5 * rho * strip.width_m * strip.chord_m * strip.k_F;
+      K_total += K_strip;
+      K_in += K_strip * fraction;
       out.strips.push_back(std::move(strip));
     }
   }
+  out.K_total_kg_m = K_total;
   out.K_in_wake_kg_m = K_in;
-  out.K_out_wake_kg_m = out.K_total_kg_m - K_in;
+  out.K_out_wake_kg_m = K_total - K_in;
   return out;
 }
 

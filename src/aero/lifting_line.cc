@@ -42,8 +42,9 @@ SpanStations cosine_stations(const geometry::Plate& plate, int n) {
     st.theta_rad[i] = theta;
     st.s_m[i] = centre_m - 0.5 * st.span_m * std::cos(theta);
     st.chord_m[i] = plate.chord_at(st.s_m[i]);
-    // ds = (b/2) sin(theta) dtheta; the midpoint rule in theta is exact for sin(theta) times a
-    // trigonometric polynomial of degree < n + 1 (it reproduces C_L = pi AR A_1 exactly).
+    // ds = (b/2) sin(theta) dtheta; the midpoint rule in theta integrates a sine series of degree <= n
+    // times sin(theta) exactly (it reproduces C_L = pi AR A_1). Integrands that do not vanish at the
+    // tips, such as c c_n of a rectangular wing, carry a quadrature error of O(1/n^2).
     st.weight_m[i] = 0.5 * st.span_m * std::sin(theta) * dtheta;
   }
   return st;

@@ -244,8 +244,10 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
       damping *= 4.0;
     }
     if (!accepted) {
-      // No decrease at any damping: A is stationary to working precision.
-      sol.status = SolveStatus::kConverged;
+      // No decrease even at the largest damping (a tiny gradient step): stationary to working precision
+      // if the gradient is small, a failure otherwise.
+      sol.status = gradient.lpNorm<Eigen::Infinity>() <= 1e-6 * scale ? SolveStatus::kConverged
+                                                                      : SolveStatus::kLineSearchFailed;
       break;
     }
     evaluate(A, R, &e);

@@ -120,7 +120,7 @@ class ResolutionCheck {
     modes_on_fine_ *= 2.0 * coarse.stations().span_m;
   }
 
-  /// max(relative change of C_N, change of G relative to its maximum); infinity if either failed.
+  /// max(relative change of C_N, RMS change of G relative to its RMS); infinity if either failed.
   double change(const PlateSolution& f, const PlateSolution& c) const {
     if (!f.converged() || !c.converged()) return std::numeric_limits<double>::infinity();
     const Eigen::VectorXd coarse_on_fine = modes_on_fine_ * coarse_.fourier_coefficients(c.G_m);
@@ -137,10 +137,16 @@ class ResolutionCheck {
   Eigen::MatrixXd modes_on_fine_;
 };
 
-/// Largest |a_eff| of the fine answer, or of the coarse one where the fine has no distribution.
-double max_abs_effective_angle(const PlateSolution& fine, const PlateSolution& coarse) {
+/// True if some station of the answer (the fine one, or the coarse one where the fine has no
+/// distribution) has a negative Jacobian weight e_i = (c_i/2) c_l'(a_eff) cos(a) / (...): only then can
+/// J = I + diag(e) D lose uniqueness. At exactly 90 deg cos(a) = 0, e = 0 and G = 0 is the one answer.
+bool past_section_peak(const SectionLaw& law, const PlateSolution& fine, const PlateSolution& coarse) {
   const PlateSolution& s = fine.a_eff_rad.size() > 0 ? fine : coarse;
-  return s.a_eff_rad.size() > 0 ? s.a_eff_rad.cwiseAbs().maxCoeff() : 0.0;
+  const double cos_alpha = std::abs(std::cos(s.alpha_rad)) < 1e-12 ? 0.0 : std::cos(s.alpha_rad);
+  for (int i = 0; i < s.a_eff_rad.size(); ++i) {
+    if (law.dcl_da(s.a_eff_rad[i]) * cos_alpha < 0.0 && s.stations.chord_m[i] > 0.0) return true;
+  }
+  return false;
 }
 
 void check_angles(const std::vector<double>& alphas) {
@@ -205,7 +211,7 @@ std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const Sect
       // a positive operator, so the discrete problem is well-posed at every resolution and a change is
       // discretisation error (reported, not flagged). Past the peak, uniqueness is lost and a change
       // above the tolerance means the answer depends on the resolution.
-      const bool past_peak = max_abs_effective_angle(sol, check[i]) > law.peak_angle_rad();
+      const bool past_peak = past_section_peak(law, sol, check[i]);
       sol.resolution_dependent = !std::isfinite(sol.resolution_change) ||
                                  (past_peak && !(sol.resolution_change <= options.resolution_tolerance));
     }

@@ -53,6 +53,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   } catch (const InternalError& e) {
     err << "aerobat: " << e.what() << "\n";
     return 3;
+  } catch (const std::exception& e) {
+    err << "aerobat: internal error (please report): " << e.what() << "\n";
+    return 3;
   }
   err << "aerobat: no command\n";
   return 2;

@@ -51,9 +51,11 @@ Prepared prepare(const LiftingLineArgs& a) {
   if (a.section_law == "linear") p.request.section_law = geometry::SectionLawKind::kLinear;
   if (a.section_law == "flat_plate") p.request.section_law = geometry::SectionLawKind::kFlatPlate;
   p.request.stations = a.stations > 0 ? a.stations : settings.stations;
+  // Algorithm A.1's Simpson rule needs an odd count; say the count that is actually used.
+  if (p.request.solver == aero::SolverKind::kThesis && p.request.stations % 2 == 0) ++p.request.stations;
   p.request.fourier_terms = a.fourier_terms > 0 ? a.fourier_terms : settings.fourier_terms;
   p.request.regularised_terms = settings.regularised_terms;
-  if (p.request.fourier_terms > p.request.stations) {
+  if (p.request.solver == aero::SolverKind::kThesis && p.request.fourier_terms > p.request.stations) {
     throw InputError("", 0, "--fourier-terms", "must not exceed the number of stations (" +
                                                    std::to_string(p.request.stations) + ")",
                      std::to_string(p.request.fourier_terms));
@@ -165,7 +167,7 @@ void add_sweep_command(CLI::App& app, SweepArgs& a) {
 void add_fit_command(CLI::App& app, FitArgs& a) {
   CLI::App* cmd = app.add_subcommand("fit", "fit the force-model constants k (eq. A.46) and write a coefficients file");
   add_lifting_line_options(*cmd, a);
-  cmd->add_option("-o,--output", a.output, "coefficients file (default: <planform name>_coefficients.yaml here)");
+  cmd->add_option("-o,--output", a.output, "coefficients file (default: <planform file stem>_coefficients.yaml in the current directory)");
 }
 
 int run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
@@ -206,6 +208,7 @@ int run_fit(const FitArgs& a, std::ostream& out, std::ostream& err) {
   io::FitProvenance provenance;
   provenance.solver = aero::to_string(p.request.solver);
   provenance.stations = p.request.stations;
+  if (p.request.solver == aero::SolverKind::kThesis) provenance.fourier_terms = p.request.fourier_terms;
   provenance.section_law = geometry::to_string(p.request.section_law);
   provenance.alpha_start_deg = p.range.start_deg;
   provenance.alpha_stop_deg = p.range.stop_deg;

@@ -8,6 +8,8 @@ namespace aerobat::dynamics {
 
 namespace {
 
+constexpr double kQuaternionNormTolerance = 1e-3;
+
 void require_finite(const Eigen::Vector3d& v, const char* field) {
   if (!v.allFinite()) {
     throw InputError("", 0, field, "must be finite",
@@ -19,7 +21,7 @@ void require_finite(const Eigen::Vector3d& v, const char* field) {
 
 bool RigidBodyState::valid() const {
   return p_I_m.allFinite() && q_IB.coeffs().allFinite() && v_B_mps.allFinite() && w_B_radps.allFinite() &&
-         std::abs(q_IB.norm() - 1.0) < 1e-6;
+         std::abs(q_IB.norm() - 1.0) < kQuaternionNormTolerance;
 }
 
 Vehicle::Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroModel> aero, VehicleOptions options)
@@ -55,7 +57,7 @@ Wrench Vehicle::applied_wrench(const RigidBodyState& s, const Inputs& in) const 
 }
 
 void kinematics(const RigidBodyState& s, StateDerivative& d) {
-  d.p_dot_I_mps = s.q_IB * s.v_B_mps;  // p' = R v
+  d.p_dot_I_mps = s.q_IB.normalized() * s.v_B_mps;  // p' = R v
   const Eigen::Quaterniond w(0.0, s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z());
   const Eigen::Quaterniond q_dot = s.q_IB * w;  // q' = q (0, w) / 2, i.e. R' = R hat(w)
   d.q_dot = 0.5 * Eigen::Vector4d(q_dot.w(), q_dot.x(), q_dot.y(), q_dot.z());
@@ -65,8 +67,9 @@ StateDerivative Vehicle::derivative(const RigidBodyState& s, const Inputs& in) c
   require_finite(s.p_I_m, "state.p_I_m");
   require_finite(s.v_B_mps, "state.v_B_mps");
   require_finite(s.w_B_radps, "state.w_B_radps");
-  if (!s.q_IB.coeffs().allFinite() || !(std::abs(s.q_IB.norm() - 1.0) < 1e-6)) {
-    throw InputError("", 0, "state.q_IB", "must be a finite unit quaternion", std::to_string(s.q_IB.norm()));
+  // Runge-Kutta stages evaluate slightly non-unit quaternions; anything further off is not an attitude.
+  if (!s.q_IB.coeffs().allFinite() || !(std::abs(s.q_IB.norm() - 1.0) < kQuaternionNormTolerance)) {
+    throw InputError("", 0, "state.q_IB", "must be a finite unit quaternion (norm)", std::to_string(s.q_IB.norm()));
   }
   if (!std::isfinite(in.thrust_N)) throw InputError("", 0, "inputs.thrust_N", "must be finite", std::to_string(in.thrust_N));
   require_finite(in.moment_B_Nm, "inputs.moment_B_Nm");
@@ -74,7 +77,7 @@ StateDerivative Vehicle::derivative(const RigidBodyState& s, const Inputs& in) c
   StateDerivative d;
   kinematics(s, d);
   const Wrench w = applied_wrench(s, in);
-  const Eigen::Vector3d gravity_B = s.q_IB.conjugate() * Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2);
+  const Eigen::Vector3d gravity_B = s.q_IB.normalized().conjugate() * Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2);
   // Eq. 3.4: m v' = -w x m v + F.
   d.v_dot_B_mps2 = -s.w_B_radps.cross(s.v_B_mps) + w.force_B_N / mass_kg_ + gravity_B;
   // Eq. 3.6: J w' = -w x (J w + J_r w_r) + M, with the rotor's angular momentum along +x_B.

@@ -74,6 +74,7 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
   y << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "name" << YAML::Value << provenance.solver;
   y << YAML::Key << "stations" << YAML::Value << provenance.stations;
+  if (provenance.fourier_terms > 0) y << YAML::Key << "fourier_terms" << YAML::Value << provenance.fourier_terms;
   y << YAML::Key << "section_law" << YAML::Value << provenance.section_law;
   y << YAML::Key << "alpha_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << provenance.alpha_start_deg
     << provenance.alpha_stop_deg << provenance.alpha_step_deg << YAML::EndSeq;

@@ -43,7 +43,7 @@ struct SpanStations {
 };
 
 /// Cosine-spaced collocation stations theta_i = i pi / (n + 1), i = 1..n (Glauert/Multhopp points).
-/// Weights integrate sin(theta) times a trigonometric polynomial exactly.
+/// Weights integrate sin(theta) times a sine series of degree <= n exactly (so C_L = pi AR A_1).
 SpanStations cosine_stations(const geometry::Plate& plate, int n);
 
 /// The answer at one angle of attack.

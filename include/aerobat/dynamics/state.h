@@ -17,7 +17,8 @@ struct RigidBodyState {
   Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();      ///< angular velocity of B in I, in B [rad/s]
 
   Eigen::Matrix3d R_IB() const { return q_IB.toRotationMatrix(); }
-  /// True if every component is finite and the quaternion has unit norm to 1e-6.
+  /// True if every component is finite and the quaternion has unit norm to 1e-3 (the tolerance that
+  /// Runge-Kutta stage states need).
   bool valid() const;
 };
 

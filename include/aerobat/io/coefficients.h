@@ -14,6 +14,7 @@ namespace aerobat::io {
 struct FitProvenance {
   std::string solver;          ///< "newton" or "thesis"
   int stations = 0;
+  int fourier_terms = 0;       ///< thesis solver only (0: not applicable)
   std::string section_law;
   double alpha_start_deg = 0.0, alpha_stop_deg = 0.0, alpha_step_deg = 0.0;
 };
