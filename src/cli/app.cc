@@ -22,6 +22,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_trim_command(app, trim);
   ForcesArgs forces;
   add_forces_command(app, forces);
+  SimulateArgs simulate;
+  add_simulate_command(app, simulate);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
   try {
@@ -47,6 +49,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (app.got_subcommand("fit")) return run_fit(fit, out, err);
     if (app.got_subcommand("trim")) return run_trim(trim, out, err);
     if (app.got_subcommand("forces")) return run_forces(forces, out, err);
+    if (app.got_subcommand("simulate")) return run_simulate(simulate, out, err);
   } catch (const InputError& e) {
     err << "aerobat: error: " << e.what() << "\n";
     return 1;

@@ -47,6 +47,15 @@ struct ForcesArgs : ModelArgs {
   std::string thrust = "0:2:1";
 };
 
+struct SimulateArgs {
+  std::string scenario;
+  std::string output;  ///< "" = <scenario name>.csv in the current directory
+  std::string plant, lookup;  ///< overrides of the scenario's
+  bool no_log = false;
+};
+
+void add_simulate_command(CLI::App& app, SimulateArgs& args);
+int run_simulate(const SimulateArgs& args, std::ostream& out, std::ostream& err);
 void add_sweep_command(CLI::App& app, SweepArgs& args);
 void add_fit_command(CLI::App& app, FitArgs& args);
 void add_trim_command(CLI::App& app, TrimArgs& args);

@@ -1,0 +1,93 @@
+// SO(3) helpers templated on the scalar (double, or ceres::Jet for automatic differentiation):
+// hat/vee, exponential and logarithm with small-angle branches, and the inverse right Jacobian.
+#pragma once
+
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace aerobat::control {
+
+template <typename S>
+using Vec3 = Eigen::Matrix<S, 3, 1>;
+template <typename S>
+using Mat3 = Eigen::Matrix<S, 3, 3>;
+
+/// The plain value of a scalar, through any nesting of Jets.
+inline double value_of(double x) { return x; }
+template <typename T, int N>
+double value_of(const ceres::Jet<T, N>& x) {
+  return value_of(x.a);
+}
+
+template <typename S>
+Mat3<S> hat(const Vec3<S>& w) {
+  Mat3<S> m;
+  m << S(0), -w.z(), w.y(), w.z(), S(0), -w.x(), -w.y(), w.x(), S(0);
+  return m;
+}
+
+/// vee of the skew part (M - M^T) / 2.
+template <typename S>
+Vec3<S> vee(const Mat3<S>& m) {
+  return Vec3<S>(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)) * S(0.5);
+}
+
+/// exp(hat(w)) (Rodrigues), with Taylor series below 1e-4 rad.
+template <typename S>
+Mat3<S> exp_so3(const Vec3<S>& w) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S theta2 = w.squaredNorm();
+  S a, b;
+  if (value_of(theta2) < 1e-8) {
+    a = S(1) - theta2 / S(6) + theta2 * theta2 / S(120);
+    b = S(0.5) - theta2 / S(24) + theta2 * theta2 / S(720);
+  } else {
+    const S theta = sqrt(theta2);
+    a = sin(theta) / theta;
+    b = (S(1) - cos(theta)) / theta2;
+  }
+  const Mat3<S> W = hat(w);
+  return Mat3<S>::Identity() + a * W + b * W * W;
+}
+
+/// log of a rotation as a rotation vector (angle < pi), with series below 1e-3 rad. The angle comes
+/// from atan2(|sin|, cos), accurate everywhere but near pi, where the axis is ill-defined.
+template <typename S>
+Vec3<S> log_so3(const Mat3<S>& R) {
+  using std::atan2;
+  using std::sqrt;
+  const Vec3<S> v = vee(R);  // sin(theta) * axis
+  const S s2 = v.squaredNorm();
+  const S c = (R.trace() - S(1)) * S(0.5);
+  if (value_of(s2) < 1e-6 && value_of(c) > 0.0) {
+    return v * (S(1) + s2 / S(6) + S(3) * s2 * s2 / S(40));  // asin(s) / s
+  }
+  const S s = sqrt(s2);
+  return v * (atan2(s, c) / s);
+}
+
+/// J_r^{-1}(psi): d psi / dt = J_r^{-1}(psi) e_w when R_d^T R = exp(hat(psi)) and e_w is the relative
+/// body rate. psi^T J_r^{-1}(psi) = psi^T, which the controller's Lyapunov function relies on.
+template <typename S>
+Mat3<S> inverse_right_jacobian(const Vec3<S>& psi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S theta2 = psi.squaredNorm();
+  S k;
+  if (value_of(theta2) < 1e-6) {
+    k = S(1) / S(12) + theta2 / S(720);
+  } else {
+    const S theta = sqrt(theta2);
+    k = S(1) / theta2 - (S(1) + cos(theta)) / (S(2) * theta * sin(theta));
+  }
+  const Mat3<S> P = hat(psi);
+  return Mat3<S>::Identity() + S(0.5) * P + k * P * P;
+}
+
+}  // namespace aerobat::control

@@ -1,0 +1,57 @@
+// `aerobat simulate SCENARIO`: one closed-loop run, logged to CSV, summarised on stdout.
+#include <cstdio>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "aerobat/io/files.h"
+#include "aerobat/simulation/scenario.h"
+#include "commands.h"
+
+namespace aerobat::cli {
+
+void add_simulate_command(CLI::App& app, SimulateArgs& a) {
+  CLI::App* cmd = app.add_subcommand("simulate", "run a closed-loop scenario (plant, look-up rule, trajectory) and log it");
+  cmd->add_option("scenario", a.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
+  cmd->add_option("-o,--output", a.output, "log CSV (default: <scenario name>.csv in the current directory)");
+  cmd->add_option("--plant", a.plant, "override the plant")
+      ->check(CLI::IsMember({"simple", "finite_section", "finite_section_no_omega", "finite_section_no_wake"}));
+  cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember({"coordinated", "beta_coordinated"}));
+  cmd->add_flag("--no-log", a.no_log, "summarise only, write no log");
+}
+
+int run_simulate(const SimulateArgs& a, std::ostream& out, std::ostream& err) {
+  (void)err;
+  simulation::Scenario scenario = simulation::load_scenario(a.scenario);
+  if (!a.lookup.empty()) scenario.lookup = a.lookup;
+  if (a.plant == "simple") scenario.plant = simulation::PlantKind::kSimple;
+  if (a.plant == "finite_section") scenario.plant = simulation::PlantKind::kFiniteSection;
+  if (a.plant == "finite_section_no_omega") scenario.plant = simulation::PlantKind::kFiniteSectionNoOmega;
+  if (a.plant == "finite_section_no_wake") scenario.plant = simulation::PlantKind::kFiniteSectionNoWake;
+  std::ostringstream log;
+  const simulation::RunSummary s = simulation::run_scenario(scenario, a.no_log ? nullptr : &log);
+  const std::string path = a.output.empty() ? scenario.name + ".csv" : a.output;
+  if (!a.no_log) io::write_file_atomically(path, log.str());
+
+  char line[512];
+  out << scenario.name << ": " << to_string(scenario.plant) << " plant, " << scenario.lookup << " look-up, "
+      << scenario.trajectory->name() << " trajectory, " << s.result.steps << " steps of " << scenario.options.dt_s * 1e3
+      << " ms" << (scenario.options.control_at_stages ? " (controller at every RK stage)" : "") << "\n";
+  if (s.result.diverged) {
+    out << "DIVERGED at t = " << s.result.diverged_at_s << " s: " << s.result.reason << "\n";
+  }
+  std::snprintf(line, sizeof line,
+                "position error: RMS %.3g m, max %.3g m; after %.3g s: RMS %.3g m, max %.3g m\n"
+                "max attitude error %.3g deg; peak angular acceleration %.3g rad/s^2 (in hover %.3g rad/s^2)\n"
+                "peak moment %.3g N m, peak thrust %.3g N; Lyapunov increases %ld; infeasible look-ups %ld, "
+                "fallbacks %ld\nreal-time factor %.0fx (%.3g s wall)\n",
+                s.rms_position_error_m, s.max_position_error_m, scenario.transient_s,
+                s.rms_position_error_after_transient_m, s.max_position_error_after_transient_m,
+                s.max_attitude_error_rad * 57.29577951308232, s.peak_angular_acceleration_radps2,
+                s.peak_angular_acceleration_in_hover_radps2, s.peak_moment_Nm, s.peak_thrust_N, s.lyapunov_increases,
+                s.infeasible_steps, s.fallback_steps, s.real_time_factor, s.wall_time_s);
+  out << line;
+  if (!a.no_log) out << "wrote " << path << "\n";
+  return s.result.diverged ? 1 : 0;
+}
+
+}  // namespace aerobat::cli

@@ -1,0 +1,331 @@
+#include "aerobat/control/lookup.h"
+
+#include "aerobat/control/taylor.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "aerobat/error.h"
+
+namespace aerobat::control {
+
+namespace {
+
+using J1 = ceres::Jet<double, 1>;
+using J2 = Taylor2;  // second-order Taylor arithmetic in time
+
+J2 taylor(double a, double d1, double d2) { return {a, d1, d2}; }
+
+Vec3<J2> taylor(const Taylor3& t) {
+  return Vec3<J2>(taylor(t.value.x(), t.d1.x(), t.d2.x()), taylor(t.value.y(), t.d1.y(), t.d2.y()),
+                  taylor(t.value.z(), t.d1.z(), t.d2.z()));
+}
+
+/// Fills the result's R_d, T_d and derivatives (and w_d) from second-order Jets.
+void unpack(const Mat3<J2>& R, const J2& T, LookupResult& out) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      out.R_d(i, j) = R(i, j).v;
+      out.R_d_dot(i, j) = R(i, j).d1;
+      out.R_d_ddot(i, j) = R(i, j).d2;
+    }
+  }
+  out.T_d = T.v;
+  out.T_d_dot = T.d1;
+  out.T_d_ddot = T.d2;
+  // hat(w_d) = R_d^T R_d', and its derivative R_d'^T R_d' + R_d^T R_d'' (both skew).
+  out.w_d_B = vee<double>(out.R_d.transpose() * out.R_d_dot);
+  out.w_d_dot_B = vee<double>(out.R_d_dot.transpose() * out.R_d_dot + out.R_d.transpose() * out.R_d_ddot);
+}
+
+template <typename S>
+Mat3<S> rot_x(const S& a) {
+  using std::cos;
+  using std::sin;
+  Mat3<S> R;
+  R << S(1), S(0), S(0), S(0), cos(a), -sin(a), S(0), sin(a), cos(a);
+  return R;
+}
+template <typename S>
+Mat3<S> rot_y(const S& a) {
+  using std::cos;
+  using std::sin;
+  Mat3<S> R;
+  R << cos(a), S(0), sin(a), S(0), S(1), S(0), -sin(a), S(0), cos(a);
+  return R;
+}
+template <typename S>
+Mat3<S> rot_z(const S& a) {
+  using std::cos;
+  using std::sin;
+  Mat3<S> R;
+  R << cos(a), -sin(a), S(0), sin(a), cos(a), S(0), S(0), S(0), S(1);
+  return R;
+}
+
+// --- Coordinated ---------------------------------------------------------------------------------
+
+/// The coordinated construction at angle of attack alpha: R_d, T and the residual of the body-z
+/// equation, F_bh(w, T) - f . z_b (eq. 5.1 and the lift balance).
+template <typename S>
+S coordinated_at(const Vec3<S>& f, const Vec3<S>& u, const S& alpha, const ForceModel& m, Mat3<S>* R_out, S* T_out) {
+  using std::cos;
+  using std::sin;
+  const S V = u.norm();
+  const Vec3<S> x_v = u / V;
+  const Vec3<S> c = x_v.cross(f);
+  const Vec3<S> y_v = c / c.norm();
+  const Vec3<S> z_v = x_v.cross(y_v);
+  Mat3<S> R_v;
+  R_v << x_v, y_v, z_v;
+  const Mat3<S> R = R_v * rot_y(alpha);
+  const Vec3<S> x_b = R.col(0), z_b = R.col(2);
+  const S T = f.dot(x_b);  // |f| cos(phi - alpha)
+  const Vec3<S> w(V * cos(alpha), S(0), V * sin(alpha));
+  if (R_out) *R_out = R;
+  if (T_out) *T_out = T;
+  return m.force(w, T).z() - f.dot(z_b);
+}
+
+// --- Beta-coordinated ----------------------------------------------------------------------------
+
+/// beta is the heading of the body y axis (thesis ch. 6), so the 3-1-2 sequence's yaw is beta - 90 deg.
+template <typename S>
+S yaw_of(const S& beta) {
+  return beta - S(1.57079632679489661923);
+}
+
+template <typename S>
+Vec3<S> beta_residual(const Vec3<S>& z, const Vec3<S>& f, const Vec3<S>& u, const S& beta, const ForceModel& m,
+                      Mat3<S>* R_out) {
+  const Mat3<S> R = rot_z(yaw_of(beta)) * rot_x(z[0]) * rot_y(z[1]);
+  if (R_out) *R_out = R;
+  return R * m.force(Vec3<S>(R.transpose() * u), z[2]) - f;
+}
+
+/// For a roll phi: pitch theta and thrust from the body x and z equations; returns the body-y residual.
+struct PitchSolve {
+  double theta = 0.0, T = 0.0, residual_y = 0.0;
+  bool ok = false;
+};
+
+PitchSolve solve_pitch(double phi, double theta_guess, const Eigen::Vector3d& b, const Eigen::Vector3d& v_beta,
+                       const ForceModel& m) {
+  const Eigen::Vector3d b1 = rot_x(phi).transpose() * b, v1 = rot_x(phi).transpose() * v_beta;
+  // h(theta) = F_bh(w, T) - z_b . b1 with T = x_b . b1 (the body x and z equations after the roll).
+  auto h = [&](const J1& th, J1* T_out) {
+    const Mat3<J1> Ry = rot_y(th);
+    const Vec3<J1> w = Ry.transpose() * v1.cast<J1>();
+    const J1 T = J1(b1.x()) * cos(th) - J1(b1.z()) * sin(th);
+    if (T_out) *T_out = T;
+    return m.force(w, T).z() - (J1(b1.x()) * sin(th) + J1(b1.z()) * cos(th));
+  };
+  // Non-negative thrust needs x_b within 90 deg of b1's direction theta0 in the x-z plane; there
+  // h(lo) = F + |b| > 0 > F - |b| = h(hi) whenever the plate force is smaller than |b|: a bracket.
+  const double theta0 = std::atan2(-b1.z(), b1.x());
+  double lo = theta0 - 1.5707963267948966 * (1 - 1e-9), hi = theta0 + 1.5707963267948966 * (1 - 1e-9);
+  double theta = (theta_guess > lo && theta_guess < hi) ? theta_guess : theta0;
+  const bool bracketed = h(J1(lo), nullptr).a > 0.0 && h(J1(hi), nullptr).a < 0.0;
+  PitchSolve out;
+  for (int it = 0; it < 100; ++it) {
+    const J1 r = h(J1(theta, 0), nullptr);
+    if (bracketed) (r.a > 0.0 ? lo : hi) = theta;
+    double next = std::abs(r.v[0]) > 0.0 ? theta - r.a / r.v[0] : 0.5 * (lo + hi);
+    if (bracketed && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (!bracketed) next = theta + std::clamp(next - theta, -0.3, 0.3);
+    if (std::abs(next - theta) < 1e-15) {
+      theta = next;
+      break;
+    }
+    theta = next;
+  }
+  J1 T;
+  const J1 r = h(J1(theta), &T);
+  out.theta = theta;
+  out.T = T.a;
+  out.ok = std::isfinite(theta) && std::abs(r.a) < 1e-10 * (1.0 + b.norm());
+  const Eigen::Vector3d w = rot_y(theta).transpose() * v1;
+  out.residual_y = m.force<double>(w, out.T).y() - b1.y();
+  return out;
+}
+
+}  // namespace
+
+// --- Coordinated ---------------------------------------------------------------------------------
+
+LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceModel& m) {
+  LookupResult out;
+  const Eigen::Vector3d f = req.force_I_N.value, u = req.velocity_I_mps.value;
+  const double V = u.norm();
+  const double c = V > 0.0 ? (u / V).cross(f).norm() : 0.0;
+  if (!(V > kMinSpeed_mps) || !(c > 1e-9 * (1.0 + f.norm()))) {
+    // Velocity frame undefined: thrust along f, body y as close to the current one as possible. Flagged;
+    // its derivatives are not available (reported as zero).
+    out.fallback = true;
+    const Eigen::Vector3d x = f.norm() > 0 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d(req.R_IB_current.col(0));
+    Eigen::Vector3d y = req.R_IB_current.col(1) - x * x.dot(req.R_IB_current.col(1));
+    if (y.norm() < 1e-9) y = x.unitOrthogonal();
+    y.normalize();
+    out.R_d << x, y, x.cross(y);
+    out.T_d = f.norm();
+    return out;
+  }
+  // phi: angle between f and the velocity; the root alpha lies in (0, phi) (docs/control.md).
+  const double phi = std::atan2(c, (u / V).dot(f));
+  double lo = 0.0, hi = phi, alpha = std::clamp(alpha_guess_, 1e-6 * phi, phi * (1 - 1e-12));
+  out.converged = false;
+  for (int it = 0; it < 100; ++it) {
+    const J1 g = coordinated_at<J1>(f.cast<J1>(), u.cast<J1>(), J1(alpha, 0), m, nullptr, nullptr);
+    if (std::abs(g.a) < 1e-13 * (1.0 + f.norm())) {
+      out.converged = true;
+      break;
+    }
+    (g.a > 0 ? lo : hi) = alpha;  // g(0) > 0 > g(phi)
+    double next = alpha - g.a / g.v[0];
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - alpha) < 1e-15) {
+      alpha = next;
+      out.converged = true;
+      break;
+    }
+    alpha = next;
+  }
+  alpha_guess_ = alpha;
+  // Implicit derivatives: two chord steps in second-order Jets with the double slope at the root.
+  const double slope = coordinated_at<J1>(f.cast<J1>(), u.cast<J1>(), J1(alpha, 0), m, nullptr, nullptr).v[0];
+  const Vec3<J2> fJ = taylor(req.force_I_N), uJ = taylor(req.velocity_I_mps);
+  J2 aJ(alpha);
+  for (int k = 0; k < 2; ++k) aJ = aJ - coordinated_at<J2>(fJ, uJ, aJ, m, nullptr, nullptr) / J2(slope);
+  Mat3<J2> R;
+  J2 T;
+  coordinated_at<J2>(fJ, uJ, aJ, m, &R, &T);
+  unpack(R, T, out);
+  out.angle_rad = alpha;
+  out.feasible = out.T_d >= 0.0;  // phi - alpha > 90 deg would need negative thrust (fig. 5-3)
+  return out;
+}
+
+// --- Beta-coordinated ----------------------------------------------------------------------------
+
+namespace {
+
+using J3 = ceres::Jet<double, 3>;
+
+/// Residual of the three force equations and its exact Jacobian in (phi, theta, T).
+Eigen::Vector3d beta_residual_and_jacobian(const Eigen::Vector3d& z, const LookupRequest& req, const ForceModel& m,
+                                           Eigen::Matrix3d* jacobian) {
+  Vec3<J3> zj;
+  for (int i = 0; i < 3; ++i) zj[i] = J3(z[i], i);
+  const Vec3<J3> rj = beta_residual<J3>(zj, req.force_I_N.value.cast<J3>(), req.velocity_I_mps.value.cast<J3>(),
+                                        J3(req.beta_rad[0]), m, nullptr);
+  Eigen::Vector3d r;
+  for (int i = 0; i < 3; ++i) {
+    r[i] = rj[i].a;
+    jacobian->row(i) = rj[i].v.transpose();
+  }
+  return r;
+}
+
+}  // namespace
+
+/// The thesis's method: for each roll the pitch and thrust, then a bracketed search on the roll.
+bool BetaCoordinatedLookup::line_search(const LookupRequest& req, const ForceModel& m, Eigen::Vector3d* z) {
+  const double beta = req.beta_rad[0];
+  const Eigen::Vector3d b = rot_z(yaw_of(beta)).transpose() * req.force_I_N.value;
+  const Eigen::Vector3d v_beta = rot_z(yaw_of(beta)).transpose() * req.velocity_I_mps.value;
+  double theta_at = theta_guess_;
+  auto residual = [&](double phi) {
+    const PitchSolve p = solve_pitch(phi, theta_at, b, v_beta, m);
+    if (p.ok) theta_at = p.theta;
+    return p;
+  };
+  // Bracket the root of the body-y residual in phi around the previous roll, then refine.
+  double a = phi_guess_, fa = residual(a).residual_y;
+  double step = 0.05, bb = a, fb = fa;
+  bool bracketed = fa == 0.0;
+  for (int k = 0; k < 40 && !bracketed; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      bb = phi_guess_ + sign * step;
+      fb = residual(bb).residual_y;
+      if (fa * fb <= 0.0) {
+        bracketed = true;
+        break;
+      }
+    }
+    step *= 1.6;
+  }
+  double phi = a;
+  if (bracketed && fa != 0.0) {
+    // Illinois-modified regula falsi: keeps the bracket, superlinear; stops at kPhiTolerance_rad.
+    double lo = a, flo = fa, hi = bb, fhi = fb;
+    int side = 0;
+    for (int it = 0; it < 200; ++it) {
+      phi = (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(phi > std::min(lo, hi) && phi < std::max(lo, hi))) phi = 0.5 * (lo + hi);
+      const double fp = residual(phi).residual_y;
+      if (std::abs(hi - lo) < kPhiTolerance_rad || fp == 0.0) break;
+      if (fp * fhi < 0.0) {
+        lo = hi;
+        flo = fhi;
+        hi = phi;
+        fhi = fp;
+        side = 0;
+      } else {
+        hi = phi;
+        fhi = fp;
+        if (side == 1) flo *= 0.5;
+        side = 1;
+      }
+    }
+  }
+  const PitchSolve final_pitch = solve_pitch(phi, theta_at, b, v_beta, m);
+  *z = Eigen::Vector3d(phi, final_pitch.theta, final_pitch.T);
+  return bracketed && final_pitch.ok;
+}
+
+LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const ForceModel& m) {
+  LookupResult out;
+  const double scale = 1.0 + req.force_I_N.value.norm();
+  Eigen::Matrix3d jacobian;
+  // Fast path while tracking: Newton on the three equations from the previous solution (quadratic, 1-3
+  // steps); the bracketed line search otherwise, or when Newton does not settle.
+  Eigen::Vector3d z(phi_guess_, theta_guess_, T_guess_);
+  bool newton_ok = has_guess_;
+  for (int it = 0; newton_ok && it < 6; ++it) {
+    const Eigen::Vector3d r = beta_residual_and_jacobian(z, req, m, &jacobian);
+    if (r.norm() < 1e-13 * scale) break;
+    const Eigen::Vector3d step = jacobian.partialPivLu().solve(-r);
+    if (!step.allFinite() || step.head<2>().norm() > 0.2) newton_ok = false;
+    z += step;
+    if (it == 5) newton_ok = false;
+  }
+  if (newton_ok) newton_ok = beta_residual_and_jacobian(z, req, m, &jacobian).norm() < 1e-12 * scale && z[2] > -1e-9;
+  out.converged = newton_ok || line_search(req, m, &z);
+  phi_guess_ = z[0];
+  theta_guess_ = z[1];
+  T_guess_ = z[2];
+  has_guess_ = out.converged;
+
+  // Implicit derivatives of (phi, theta, T): two chord steps with the exact double Jacobian.
+  beta_residual_and_jacobian(z, req, m, &jacobian);
+  const Mat3<J2> inverse = jacobian.inverse().cast<J2>();
+  const Vec3<J2> fJ = taylor(req.force_I_N), uJ = taylor(req.velocity_I_mps);
+  const J2 betaJ = taylor(req.beta_rad[0], req.beta_rad[1], req.beta_rad[2]);
+  Vec3<J2> zJ;
+  zJ << J2(z[0]), J2(z[1]), J2(z[2]);
+  for (int k = 0; k < 2; ++k) zJ = zJ - inverse * beta_residual<J2>(zJ, fJ, uJ, betaJ, m, nullptr);
+  Mat3<J2> R;
+  beta_residual<J2>(zJ, fJ, uJ, betaJ, m, &R);
+  unpack(R, zJ[2], out);
+  out.angle_rad = z[0];
+  out.feasible = out.T_d >= 0.0;
+  return out;
+}
+
+std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name) {
+  if (name == "coordinated") return std::make_unique<CoordinatedLookup>();
+  if (name == "beta_coordinated") return std::make_unique<BetaCoordinatedLookup>();
+  throw InputError("", 0, "lookup", "unknown look-up rule; allowed: coordinated, beta_coordinated", name);
+}
+
+}  // namespace aerobat::control

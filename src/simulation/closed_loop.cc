@@ -1,0 +1,134 @@
+#include "aerobat/simulation/closed_loop.h"
+
+#include <cmath>
+
+#include "aerobat/control/lie.h"
+#include "aerobat/error.h"
+
+namespace aerobat::simulation {
+
+dynamics::RigidBodyState Estimator::measure(const dynamics::RigidBodyState& truth) {
+  if (!noise_.any()) return truth;
+  auto gaussian = [&](double sigma) {
+    return Eigen::Vector3d(sigma * normal_(rng_), sigma * normal_(rng_), sigma * normal_(rng_));
+  };
+  dynamics::RigidBodyState m = truth;
+  m.p_I_m += gaussian(noise_.position_m);
+  m.v_B_mps += gaussian(noise_.velocity_mps);
+  m.w_B_radps += gaussian(noise_.rate_radps);
+  const Eigen::Vector3d tilt = gaussian(noise_.attitude_rad);
+  m.q_IB = (truth.q_IB * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? Eigen::Vector3d(tilt.normalized())
+                                                                                            : Eigen::Vector3d::UnitX())))
+               .normalized();
+  return m;
+}
+
+namespace {
+
+struct Extended {
+  dynamics::RigidBodyState s;
+  double T = 0.0, T1 = 0.0;
+};
+
+struct ExtendedDerivative {
+  dynamics::StateDerivative d;
+  double T_dot = 0.0, T1_dot = 0.0;
+};
+
+Extended advance(const Extended& x, const ExtendedDerivative& k, double h) {
+  return {dynamics::advance(x.s, k.d, h), x.T + h * k.T_dot, x.T1 + h * k.T1_dot};
+}
+
+}  // namespace
+
+ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::BacksteppingController& controller,
+                                 const control::Trajectory& trajectory, Estimator& estimator,
+                                 const ClosedLoopOptions& o, const std::function<void(const StepRecord&)>& on_step) {
+  if (!(o.dt_s > 0.0) || !(o.duration_s > 0.0)) {
+    throw InputError("", 0, "simulation", "dt_s and duration_s must be > 0");
+  }
+  // Initial state: on the reference, in the look-up's attitude, thrust and rates.
+  const control::TrajectorySample ref0 = trajectory.sample(0.0);
+  control::ControllerInput probe;
+  probe.state.p_I_m = ref0.p_I[0];
+  probe.state.v_B_mps = ref0.p_I[1];  // R = I for the probe; refined below
+  probe.thrust_N = plant.weight_N();
+  Extended x;
+  for (int pass = 0; pass < 3; ++pass) {  // the look-up depends on the state it produces: iterate
+    const control::LookupResult L = controller.lookup_only(ref0, probe);
+    probe.state.q_IB = Eigen::Quaterniond(L.R_d).normalized();
+    probe.state.v_B_mps = L.R_d.transpose() * ref0.p_I[1];
+    probe.state.w_B_radps = L.w_d_B;
+    probe.thrust_N = L.T_d;
+    probe.thrust_rate_Nps = L.T_d_dot;
+  }
+  x.s = probe.state;
+  x.s.p_I_m += o.initial_position_offset_m;
+  x.T = probe.thrust_N;
+  x.T1 = probe.thrust_rate_Nps;
+
+  ClosedLoopResult result;
+  const long steps = std::lround(o.duration_s / o.dt_s);
+  control::ControllerOutput held;
+  auto derivative = [&](double t, const Extended& state, bool recompute) {
+    if (recompute) {
+      control::ControllerInput in{state.s, state.T, state.T1};
+      held = controller.compute(trajectory.sample(t), in);
+    }
+    ExtendedDerivative k;
+    k.d = plant.derivative(state.s, dynamics::Inputs{state.T, held.moment_B_Nm});
+    k.T_dot = state.T1;
+    k.T1_dot = held.thrust_ddot_Nps2;
+    return k;
+  };
+  for (long n = 0; n < steps; ++n) {
+    const double t = static_cast<double>(n) * o.dt_s, h = o.dt_s;
+    StepRecord rec;
+    rec.t_s = t;
+    rec.state = x.s;
+    rec.thrust_N = x.T;
+    rec.thrust_rate_Nps = x.T1;
+    rec.reference = trajectory.sample(t);
+    // Controller on the estimator's view of the state (sampled control), or inside the stages.
+    if (!o.control_at_stages) {
+      control::ControllerInput in{estimator.measure(x.s), x.T, x.T1};
+      held = controller.compute(rec.reference, in);
+    }
+    const bool stages = o.control_at_stages;
+    ExtendedDerivative k1;
+    try {
+      k1 = derivative(t, x, stages);
+      rec.control = held;
+      rec.w_dot_B_radps2 = k1.d.w_dot_B_radps2;
+      const ExtendedDerivative k2 = derivative(t + 0.5 * h, advance(x, k1, 0.5 * h), stages);
+      const ExtendedDerivative k3 = derivative(t + 0.5 * h, advance(x, k2, 0.5 * h), stages);
+      const ExtendedDerivative k4 = derivative(t + h, advance(x, k3, h), stages);
+      ExtendedDerivative sum;
+      sum.d.p_dot_I_mps = k1.d.p_dot_I_mps + 2 * (k2.d.p_dot_I_mps + k3.d.p_dot_I_mps) + k4.d.p_dot_I_mps;
+      sum.d.q_dot = k1.d.q_dot + 2 * (k2.d.q_dot + k3.d.q_dot) + k4.d.q_dot;
+      sum.d.v_dot_B_mps2 = k1.d.v_dot_B_mps2 + 2 * (k2.d.v_dot_B_mps2 + k3.d.v_dot_B_mps2) + k4.d.v_dot_B_mps2;
+      sum.d.w_dot_B_radps2 = k1.d.w_dot_B_radps2 + 2 * (k2.d.w_dot_B_radps2 + k3.d.w_dot_B_radps2) + k4.d.w_dot_B_radps2;
+      sum.T_dot = k1.T_dot + 2 * (k2.T_dot + k3.T_dot) + k4.T_dot;
+      sum.T1_dot = k1.T1_dot + 2 * (k2.T1_dot + k3.T1_dot) + k4.T1_dot;
+      x = advance(x, sum, h / 6.0);
+      x.s.q_IB.normalize();
+    } catch (const InputError& e) {  // a non-finite state: the loop has blown up
+      result.diverged = true;
+      result.diverged_at_s = t;
+      result.reason = std::string("the state left the valid set (an unbounded rate or attitude): ") + e.what();
+      break;
+    }
+    if (on_step) on_step(rec);
+    ++result.steps;
+    const double error = (x.s.p_I_m - trajectory.sample(t + h).p_I[0]).norm();
+    if (!(error <= o.divergence_position_m) || !x.s.valid() || !std::isfinite(x.T)) {
+      result.diverged = true;
+      result.diverged_at_s = t + h;
+      result.reason = std::isfinite(error) ? "position error " + std::to_string(error) + " m" : "non-finite state";
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace aerobat::simulation

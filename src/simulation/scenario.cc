@@ -1,0 +1,273 @@
+#include "aerobat/simulation/scenario.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include "aerobat/aero/coefficients.h"
+#include "aerobat/control/lie.h"
+#include "aerobat/io/coefficients.h"
+#include "aerobat/io/yaml_reader.h"
+
+namespace aerobat::simulation {
+
+namespace yaml = io::yaml;
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+std::string resolve(const std::string& scenario_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || scenario_file.empty()) return path;
+  return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& field) {
+  const yaml::Map probe(field, {"type", "centre_m", "radius_m", "rate_radps", "climb_mps", "duration_s", "from_m",
+                                "to_m", "beta_deg", "end_s", "first_m", "side_m", "transition_s", "waypoints"});
+  const std::string type = yaml::name(probe.required("type"));
+  if (type == "helix") {
+    probe.restrict_to({"type", "centre_m", "radius_m", "rate_radps", "climb_mps", "duration_s"}, "a helix");
+    return std::make_shared<control::HelixTrajectory>(
+        yaml::vector3(probe.required("centre_m")), yaml::positive(probe.required("radius_m")),
+        yaml::finite(probe.required("rate_radps")), yaml::finite_or(probe, "climb_mps", 0.0),
+        yaml::positive(probe.required("duration_s")));
+  }
+  if (type == "hover_to_hover") {
+    probe.restrict_to({"type", "from_m", "to_m", "beta_deg", "end_s"}, "a hover-to-hover trajectory");
+    const double end = yaml::finite_or(probe, "end_s", 14.0);
+    if (!(end >= 8.0)) probe.required("end_s").fail("must be >= 8 (hover from 8 s on)");
+    return control::hover_to_hover_trajectory(yaml::vector3(probe.required("from_m")),
+                                              yaml::vector3(probe.required("to_m")),
+                                              yaml::finite_or(probe, "beta_deg", 0.0) * kDegToRad, end);
+  }
+  if (type == "four_point_hover") {
+    probe.restrict_to({"type", "first_m", "side_m", "transition_s"}, "a four-point hover");
+    const double transition = yaml::optional_positive(probe, "transition_s").value_or(5.0);
+    return control::four_point_hover_trajectory(yaml::vector3(probe.required("first_m")),
+                                                yaml::positive(probe.required("side_m")), transition);
+  }
+  if (type == "waypoints") {
+    probe.restrict_to({"type", "waypoints"}, "a waypoint trajectory");
+    std::vector<control::Waypoint> points;
+    for (const yaml::Field& w : yaml::sequence(probe.required("waypoints"), 1, "waypoints")) {
+      const yaml::Map m(w, {"p_m", "beta_deg", "hold_s", "transition_s"});
+      control::Waypoint p;
+      p.p_I_m = yaml::vector3(m.required("p_m"));
+      p.beta_rad = yaml::finite_or(m, "beta_deg", 0.0) * kDegToRad;
+      p.hold_s = yaml::finite_or(m, "hold_s", 0.0);
+      if (!(p.hold_s >= 0.0)) m.required("hold_s").fail("must be >= 0");
+      p.transition_s = yaml::optional_positive(m, "transition_s").value_or(2.0);
+      points.push_back(p);
+    }
+    return control::waypoint_trajectory(points);
+  }
+  probe.required("type").fail("unknown trajectory type; " +
+                              yaml::suggest(type, {"helix", "hover_to_hover", "four_point_hover", "waypoints"}));
+}
+
+void read_gains(const yaml::Field& field, control::ControllerGains& g) {
+  const yaml::Map m(field, {"position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T",
+                            "k_zeta"});
+  const std::pair<const char*, double*> entries[] = {
+      {"position_frequency_radps", &g.position_frequency_radps}, {"position_damping", &g.position_damping},
+      {"k_psi", &g.k_psi}, {"c_psi", &g.c_psi}, {"k_eta", &g.k_eta}, {"k_T", &g.k_T}, {"c_T", &g.c_T},
+      {"k_zeta", &g.k_zeta}};
+  for (const auto& [key, target] : entries) {
+    if (const auto f = m.optional(key)) *target = yaml::positive(*f);
+  }
+}
+
+void read_noise(const yaml::Field& field, EstimatorNoise& n) {
+  const yaml::Map m(field, {"position_m", "velocity_mps", "attitude_deg", "rate_radps", "seed"});
+  auto non_negative = [&](const char* key, double fallback) {
+    const auto f = m.optional(key);
+    if (!f) return fallback;
+    const double v = yaml::finite(*f);
+    if (!(v >= 0.0)) f->fail("must be >= 0");
+    return v;
+  };
+  n.position_m = non_negative("position_m", 0.0);
+  n.velocity_mps = non_negative("velocity_mps", 0.0);
+  n.attitude_rad = non_negative("attitude_deg", 0.0) * kDegToRad;
+  n.rate_radps = non_negative("rate_radps", 0.0);
+  if (const auto s = m.optional("seed")) n.seed = static_cast<unsigned>(yaml::integer(*s, 0, 2147483647));
+}
+
+void read_simulation(const yaml::Field& field, Scenario& s) {
+  const yaml::Map m(field, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust",
+                            "max_moment_Nm", "transient_s", "divergence_position_m"});
+  if (const auto f = m.optional("dt_s")) {
+    s.options.dt_s = yaml::positive(*f);
+    if (!(s.options.dt_s <= 0.05)) f->fail("must be <= 0.05 s");
+  }
+  if (const auto f = m.optional("duration_s")) s.options.duration_s = yaml::positive(*f);
+  if (const auto f = m.optional("initial_offset_m")) s.options.initial_position_offset_m = yaml::vector3(*f);
+  auto flag = [&](const char* key, bool fallback) {
+    const auto f = m.optional(key);
+    if (!f) return fallback;
+    const std::string v = yaml::name(*f);
+    if (v == "true") return true;
+    if (v == "false") return false;
+    f->fail("expected true or false");
+  };
+  s.options.control_at_stages = flag("control_at_stages", false);
+  s.saturate_thrust = flag("saturate_thrust", false);
+  if (const auto f = m.optional("max_moment_Nm")) {
+    const Eigen::Vector3d limit = yaml::vector3(*f);
+    if (!((limit.array() > 0.0).all())) f->fail("every limit must be > 0");
+    s.max_moment_B_Nm = limit;
+  }
+  if (const auto f = m.optional("transient_s")) s.transient_s = yaml::finite(*f);
+  if (const auto f = m.optional("divergence_position_m")) s.options.divergence_position_m = yaml::positive(*f);
+}
+
+}  // namespace
+
+const char* to_string(PlantKind kind) {
+  switch (kind) {
+    case PlantKind::kSimple: return "simple";
+    case PlantKind::kFiniteSection: return "finite_section";
+    case PlantKind::kFiniteSectionNoOmega: return "finite_section_no_omega";
+    case PlantKind::kFiniteSectionNoWake: return "finite_section_no_wake";
+  }
+  return "unknown";
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  const yaml::Field root(yaml::load_document(text, source, "scenario", "a scenario file"), "", source);
+  const yaml::Map m(root, {"scenario", "planform", "coefficients", "plant", "lookup", "trajectory", "controller",
+                           "estimator", "simulation"});
+  Scenario s;
+  s.source_file = source;
+  s.name = yaml::name(m.required("scenario"));
+  s.planform_path = resolve(source, yaml::name(m.required("planform")));
+  if (const auto c = m.optional("coefficients")) s.coefficients_path = resolve(source, yaml::name(*c));
+  if (const auto p = m.optional("plant")) {
+    s.plant = yaml::choice<PlantKind>(*p,
+                                      {{"simple", PlantKind::kSimple},
+                                       {"finite_section", PlantKind::kFiniteSection},
+                                       {"finite_section_no_omega", PlantKind::kFiniteSectionNoOmega},
+                                       {"finite_section_no_wake", PlantKind::kFiniteSectionNoWake}},
+                                      "plant");
+  }
+  if (const auto l = m.optional("lookup")) {
+    s.lookup = yaml::choice<std::string>(*l, {{"coordinated", "coordinated"}, {"beta_coordinated", "beta_coordinated"}},
+                                         "look-up rule");
+  }
+  s.trajectory = read_trajectory(m.required("trajectory"));
+  s.options.duration_s = s.trajectory->duration_s();
+  if (const auto g = m.optional("controller")) read_gains(*g, s.gains);
+  if (const auto e = m.optional("estimator")) read_noise(*e, s.noise);
+  if (const auto sim = m.optional("simulation")) read_simulation(*sim, s);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(yaml::read_text_file(path), path); }
+
+std::string log_header() {
+  return "t_s,x_m,y_m,z_m,qw,qx,qy,qz,u_B_mps,v_B_mps,w_B_mps,p_radps,q_radps,r_radps,thrust_N,thrust_rate_Nps,"
+         "ref_x_m,ref_y_m,ref_z_m,ref_vx_mps,ref_vy_mps,ref_vz_mps,ref_beta_deg,err_x_m,err_y_m,err_z_m,err_m,"
+         "att_err_deg,qd_w,qd_x,qd_y,qd_z,moment_x_Nm,moment_y_Nm,moment_z_Nm,thrust_ddot_Nps2,lyapunov,"
+         "lyapunov_rate,lookup_feasible,lookup_fallback,lookup_converged,wdot_x_radps2,wdot_y_radps2,wdot_z_radps2,"
+         "wdot_radps2\n";
+}
+
+namespace {
+
+void write_row(std::ostream& os, const StepRecord& r) {
+  char buffer[1600];
+  const auto& s = r.state;
+  const Eigen::Quaterniond qd(r.control.lookup.R_d);
+  const Eigen::Vector3d e = r.control.position_error_I_m;
+  std::snprintf(buffer, sizeof buffer,
+                "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+                "%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,"
+                "%.6g,%.6g,%.6g,%.6g\n",
+                r.t_s, s.p_I_m.x(), s.p_I_m.y(), s.p_I_m.z(), s.q_IB.w(), s.q_IB.x(), s.q_IB.y(), s.q_IB.z(),
+                s.v_B_mps.x(), s.v_B_mps.y(), s.v_B_mps.z(), s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z(),
+                r.thrust_N, r.thrust_rate_Nps, r.reference.p_I[0].x(), r.reference.p_I[0].y(), r.reference.p_I[0].z(),
+                r.reference.p_I[1].x(), r.reference.p_I[1].y(), r.reference.p_I[1].z(),
+                r.reference.beta_rad[0] / kDegToRad, e.x(), e.y(), e.z(), e.norm(),
+                r.control.attitude_error_rad.norm() / kDegToRad, qd.w(), qd.x(), qd.y(), qd.z(),
+                r.control.moment_B_Nm.x(), r.control.moment_B_Nm.y(), r.control.moment_B_Nm.z(),
+                r.control.thrust_ddot_Nps2, r.control.lyapunov, r.control.lyapunov_rate, r.control.lookup.feasible,
+                r.control.lookup.fallback, r.control.lookup.converged, r.w_dot_B_radps2.x(), r.w_dot_B_radps2.y(),
+                r.w_dot_B_radps2.z(), r.w_dot_B_radps2.norm());
+  os << buffer;
+}
+
+}  // namespace
+
+RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
+  const geometry::Planform planform = geometry::load_planform(sc.planform_path);
+  if (!planform.mass || !planform.propeller) {
+    throw InputError(sc.planform_path, 0, planform.mass ? "propeller" : "mass_properties",
+                     "the closed loop needs the planform's mass_properties and propeller sections");
+  }
+  aero::AerodynamicConstants constants;
+  if (sc.coefficients_path.empty()) {
+    constants = aero::compute_constants(planform);
+  } else {
+    constants = io::load_coefficients(sc.coefficients_path);
+    io::check_coefficients_match(constants, planform, sc.coefficients_path);
+  }
+  dynamics::VehicleOptions vehicle_options;
+  vehicle_options.saturate_thrust = sc.saturate_thrust;
+  vehicle_options.max_moment_B_Nm = sc.max_moment_B_Nm;
+  std::shared_ptr<const dynamics::AeroModel> aero;
+  if (sc.plant == PlantKind::kSimple) {
+    aero = std::make_shared<dynamics::SimpleModel>(constants.simple);
+  } else {
+    dynamics::FiniteSectionOptions fs;
+    fs.angular_velocity_term = sc.plant != PlantKind::kFiniteSectionNoOmega;
+    fs.wake_term = sc.plant != PlantKind::kFiniteSectionNoWake;
+    aero = std::make_shared<dynamics::FiniteSectionModel>(constants, planform.mass->cg_B_m, fs);
+  }
+  const dynamics::Vehicle plant(planform, aero, vehicle_options);
+  const control::ForceModel model{constants.simple, planform.air_density_kg_m3, planform.propeller->disc_area_m2(),
+                                  planform.mass->mass_kg};
+  control::BacksteppingController controller(model, planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains,
+                                             control::make_lookup_rule(sc.lookup));
+  Estimator estimator(sc.noise);
+
+  RunSummary sum;
+  double sum2 = 0.0, sum2_after = 0.0, previous_V = std::numeric_limits<double>::infinity();
+  long n = 0, n_after = 0;
+  if (log) *log << log_header();
+  const auto start = std::chrono::steady_clock::now();
+  sum.result = run_closed_loop(plant, controller, *sc.trajectory, estimator, sc.options, [&](const StepRecord& r) {
+    const double e = r.control.position_error_I_m.norm();
+    sum2 += e * e;
+    ++n;
+    sum.max_position_error_m = std::max(sum.max_position_error_m, e);
+    if (r.t_s >= sc.transient_s) {
+      sum2_after += e * e;
+      ++n_after;
+      sum.max_position_error_after_transient_m = std::max(sum.max_position_error_after_transient_m, e);
+    }
+    sum.max_attitude_error_rad = std::max(sum.max_attitude_error_rad, r.control.attitude_error_rad.norm());
+    const double wdot = r.w_dot_B_radps2.norm();
+    sum.peak_angular_acceleration_radps2 = std::max(sum.peak_angular_acceleration_radps2, wdot);
+    if (r.reference.p_I[1].norm() < 1e-6) {
+      sum.peak_angular_acceleration_in_hover_radps2 = std::max(sum.peak_angular_acceleration_in_hover_radps2, wdot);
+    }
+    sum.peak_moment_Nm = std::max(sum.peak_moment_Nm, r.control.moment_B_Nm.norm());
+    sum.peak_thrust_N = std::max(sum.peak_thrust_N, r.thrust_N);
+    if (r.control.lyapunov > previous_V * (1.0 + 1e-9) + 1e-300) ++sum.lyapunov_increases;
+    previous_V = r.control.lyapunov;
+    sum.infeasible_steps += !r.control.lookup.feasible;
+    sum.fallback_steps += r.control.lookup.fallback;
+    if (log) write_row(*log, r);
+  });
+  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sum.real_time_factor = static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, 1e-12);
+  sum.rms_position_error_m = n ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
+  sum.rms_position_error_after_transient_m = n_after ? std::sqrt(sum2_after / static_cast<double>(n_after)) : 0.0;
+  return sum;
+}
+
+}  // namespace aerobat::simulation
