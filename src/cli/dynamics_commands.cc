@@ -133,11 +133,15 @@ void add_forces_command(CLI::App& app, ForcesArgs& a) {
 }
 
 int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
+  if (!std::isfinite(a.speed_mps)) throw InputError("", 0, "--speed", "must be finite", std::to_string(a.speed_mps));
   const std::vector<double> alphas = parse_range(a.alpha, "--alpha", -180.0, 180.0, "deg").values();
   const std::vector<double> betas = parse_range(a.beta, "--beta", -90.0, 90.0, "deg").values();
   const std::vector<double> rates = parse_range(a.rate, "--rate", -100.0, 100.0, "rad/s").values();
   const std::vector<double> thrusts = parse_range(a.thrust, "--thrust", 0.0, 1e4, "N").values();
   const Models m = load_models(a);
+  if (!m.planform.mass) {
+    throw InputError(a.planform, 0, "mass_properties", "moments are taken about the CG: the planform needs mass_properties");
+  }
   const dynamics::PropellerModel propeller = dynamics::PropellerModel::from_planform(m.planform, m.options.wake);
   const std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>> models[] = {
       {"simple", std::make_shared<dynamics::SimpleModel>(m.constants.simple)},

@@ -19,7 +19,7 @@ double parse_number(const std::string& part, const std::string& option, const st
   if (part.empty() || end != part.c_str() + part.size()) {
     throw InputError("", 0, option, "expected numbers in " + unit + " as start:stop:step", text);
   }
-  if (!std::isfinite(value)) throw InputError("", 0, option, "angles must be finite", text);
+  if (!std::isfinite(value)) throw InputError("", 0, option, "values must be finite", text);
   return value;
 }
 
