@@ -153,6 +153,7 @@ TEST(ClosedLoop, FourPointHoverFollowsPositionAndBeta) {
     const simulation::RunSummary summary = simulation::run_scenario(s, &log);
     std::istringstream rows(log.str());
     std::string line;
+    std::getline(rows, line);  // provenance comment
     std::getline(rows, line);  // header
     while (std::getline(rows, line)) {
       std::vector<double> v;

@@ -24,6 +24,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_forces_command(app, forces);
   SimulateArgs simulate;
   add_simulate_command(app, simulate);
+  IdentifyArgs identify;
+  add_identify_command(app, identify);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
   try {
@@ -50,6 +52,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (app.got_subcommand("trim")) return run_trim(trim, out, err);
     if (app.got_subcommand("forces")) return run_forces(forces, out, err);
     if (app.got_subcommand("simulate")) return run_simulate(simulate, out, err);
+    if (app.got_subcommand("identify")) return run_identify(identify, out, err);
   } catch (const InputError& e) {
     err << "aerobat: error: " << e.what() << "\n";
     return 1;

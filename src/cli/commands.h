@@ -54,6 +54,17 @@ struct SimulateArgs {
   bool no_log = false;
 };
 
+struct IdentifyArgs {
+  std::string log, planform, output, summary;
+  bool thrust_gain = false, damping = false, equation_error_only = false, dense = false, drop_nan = false;
+  double node_interval_s = 0.5;
+  std::string loss = "none";
+  double sigma_position_m = 0.01, sigma_attitude_rad = 0.005, sigma_velocity_mps = 0.02, sigma_rate_radps = 0.01;
+  int threads = 1;
+};
+
+void add_identify_command(CLI::App& app, IdentifyArgs& args);
+int run_identify(const IdentifyArgs& args, std::ostream& out, std::ostream& err);
 void add_simulate_command(CLI::App& app, SimulateArgs& args);
 int run_simulate(const SimulateArgs& args, std::ostream& out, std::ostream& err);
 void add_sweep_command(CLI::App& app, SweepArgs& args);

@@ -59,7 +59,7 @@ void emit_plate(YAML::Emitter& y, const aero::PlateCoefficients& p) {
 }  // namespace
 
 std::string coefficients_yaml(const geometry::Planform& planform, const std::vector<aero::PlateCoefficients>& plates,
-                              const FitProvenance& provenance) {
+                              const FitProvenance& provenance, const aero::SimpleModelConstants* simple_override) {
   YAML::Emitter y;
   y.SetDoublePrecision(12);
   y << YAML::Comment("aerobat coefficients file (docs/coefficients-format.md); written by `aerobat fit`");
@@ -82,11 +82,17 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
 
   const auto* h = find(plates, geometry::PlateKind::kHorizontal);
   const auto* v = find(plates, geometry::PlateKind::kVertical);
+  aero::SimpleModelConstants k;
+  k.k_h_kg_m = h ? h->K_out_wake_kg_m : 0.0;
+  k.k_hp_kg_m = h ? h->K_in_wake_kg_m : 0.0;
+  k.k_v_kg_m = v ? v->K_out_wake_kg_m : 0.0;
+  k.k_vp_kg_m = v ? v->K_in_wake_kg_m : 0.0;
+  if (simple_override) k = *simple_override;
   y << YAML::Key << "simple_model" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "k_h_kg_m" << YAML::Value << (h ? h->K_out_wake_kg_m : 0.0) << YAML::Comment("eq. 2.11");
-  y << YAML::Key << "k_hp_kg_m" << YAML::Value << (h ? h->K_in_wake_kg_m : 0.0);
-  y << YAML::Key << "k_v_kg_m" << YAML::Value << (v ? v->K_out_wake_kg_m : 0.0) << YAML::Comment("eq. 2.12");
-  y << YAML::Key << "k_vp_kg_m" << YAML::Value << (v ? v->K_in_wake_kg_m : 0.0);
+  y << YAML::Key << "k_h_kg_m" << YAML::Value << k.k_h_kg_m << YAML::Comment("eq. 2.11");
+  y << YAML::Key << "k_hp_kg_m" << YAML::Value << k.k_hp_kg_m;
+  y << YAML::Key << "k_v_kg_m" << YAML::Value << k.k_v_kg_m << YAML::Comment("eq. 2.12");
+  y << YAML::Key << "k_vp_kg_m" << YAML::Value << k.k_vp_kg_m;
   y << YAML::EndMap;
 
   y << YAML::Key << "plates" << YAML::Value << YAML::BeginMap;

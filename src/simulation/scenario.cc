@@ -99,7 +99,7 @@ void read_noise(const yaml::Field& field, EstimatorNoise& n) {
 
 void read_simulation(const yaml::Field& field, Scenario& s) {
   const yaml::Map m(field, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust",
-                            "max_moment_Nm", "transient_s", "divergence_position_m"});
+                            "max_moment_Nm", "transient_s", "divergence_position_m", "log_every"});
   if (const auto f = m.optional("dt_s")) {
     s.options.dt_s = yaml::positive(*f);
     if (!(s.options.dt_s <= 0.05)) f->fail("must be <= 0.05 s");
@@ -123,6 +123,7 @@ void read_simulation(const yaml::Field& field, Scenario& s) {
   }
   if (const auto f = m.optional("transient_s")) s.transient_s = yaml::finite(*f);
   if (const auto f = m.optional("divergence_position_m")) s.options.divergence_position_m = yaml::positive(*f);
+  if (const auto f = m.optional("log_every")) s.log_every = yaml::integer(*f, 1, 1000000);
 }
 
 }  // namespace
@@ -179,14 +180,15 @@ std::string log_header() {
 namespace {
 
 void write_row(std::ostream& os, const StepRecord& r) {
-  char buffer[1600];
+  char buffer[2048];
   const auto& s = r.state;
   const Eigen::Quaterniond qd(r.control.lookup.R_d);
   const Eigen::Vector3d e = r.control.position_error_I_m;
   std::snprintf(buffer, sizeof buffer,
-                "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,"
-                "%.6g,%.6g,%.6g,%.6g\n",
+                // State and inputs at full precision: identification replays them (identification/).
+                "%.10g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,"
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.15g,%.15g,%.15g,"
+                "%.15g,%.6g,%.6g,%d,%d,%d,%.6g,%.6g,%.6g,%.6g\n",
                 r.t_s, s.p_I_m.x(), s.p_I_m.y(), s.p_I_m.z(), s.q_IB.w(), s.q_IB.x(), s.q_IB.y(), s.q_IB.z(),
                 s.v_B_mps.x(), s.v_B_mps.y(), s.v_B_mps.z(), s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z(),
                 r.thrust_N, r.thrust_rate_Nps, r.reference.p_I[0].x(), r.reference.p_I[0].y(), r.reference.p_I[0].z(),
@@ -236,8 +238,15 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
 
   RunSummary sum;
   double sum2 = 0.0, sum2_after = 0.0, previous_V = std::numeric_limits<double>::infinity();
-  long n = 0, n_after = 0;
-  if (log) *log << log_header();
+  long n = 0, n_after = 0, step = 0;
+  if (log) {
+    char provenance[512];
+    std::snprintf(provenance, sizeof provenance,
+                  "# aerobat simulation log: aircraft=%s; planform_fingerprint=%016llx; plant=%s; lookup=%s; dt_s=%.10g\n",
+                  planform.name.c_str(), static_cast<unsigned long long>(planform.fingerprint()), to_string(sc.plant),
+                  sc.lookup.c_str(), sc.options.dt_s);
+    *log << provenance << log_header();
+  }
   const auto start = std::chrono::steady_clock::now();
   sum.result = run_closed_loop(plant, controller, *sc.trajectory, estimator, sc.options, [&](const StepRecord& r) {
     const double e = r.control.position_error_I_m.norm();
@@ -261,7 +270,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
     previous_V = r.control.lyapunov;
     sum.infeasible_steps += !r.control.lookup.feasible;
     sum.fallback_steps += r.control.lookup.fallback;
-    if (log) write_row(*log, r);
+    if (log && (step++ % sc.log_every) == 0) write_row(*log, r);
   });
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.real_time_factor = static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, 1e-12);

@@ -19,9 +19,10 @@ struct FitProvenance {
   double alpha_start_deg = 0.0, alpha_stop_deg = 0.0, alpha_step_deg = 0.0;
 };
 
-/// YAML text of the coefficients file.
+/// YAML text of the coefficients file. `simple_override` replaces the simple-model constants (e.g. by
+/// identified ones); the plates' lifting-line strips are written either way.
 std::string coefficients_yaml(const geometry::Planform& planform, const std::vector<aero::PlateCoefficients>& plates,
-                              const FitProvenance& provenance);
+                              const FitProvenance& provenance, const aero::SimpleModelConstants* simple_override = nullptr);
 
 /// Reads a coefficients file (the constants the flight models need; the fit statistics are not read).
 /// @throws aerobat::InputError naming file, line, field and value for missing or malformed entries,

@@ -30,6 +30,7 @@ struct Scenario {
   bool saturate_thrust = false;
   std::optional<Eigen::Vector3d> max_moment_B_Nm;
   double transient_s = 5.0;  ///< errors are also summarised after this time
+  int log_every = 1;         ///< write every n-th step to the log (e.g. 10: a 100 Hz log of a 1 kHz run)
 };
 
 /// @throws InputError naming file, line, field and value (unknown keys, wrong types, bad values,

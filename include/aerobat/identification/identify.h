@@ -1,0 +1,54 @@
+// Identification of the simple model's aerodynamic constants from a flight log (thesis eqs. 2.11-2.14):
+// an equation-error estimate (linear least squares on the measured accelerations), refined by output
+// error with multiple shooting over the whole log in Ceres (node states plus the global parameters: a
+// large sparse problem, SPARSE_NORMAL_CHOLESKY on SuiteSparse), with standard errors and correlations
+// from ceres::Covariance. Derivation and conventions: docs/identification.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "aerobat/geometry/planform.h"
+#include "aerobat/identification/flight_log.h"
+
+namespace aerobat::identification {
+
+struct IdentifyOptions {
+  bool thrust_gain = false;     ///< also estimate c_T in F_x = c_T T
+  bool linear_damping = false;  ///< also estimate d_x, d_y, d_z in F -= diag(d) v_B
+  bool output_error = true;     ///< refine the equation-error estimate by multiple shooting
+  bool sparse = true;           ///< SPARSE_NORMAL_CHOLESKY (SuiteSparse); false: DENSE_QR
+  double node_interval_s = 0.5; ///< multiple-shooting node spacing
+  std::string loss = "none";    ///< "none" or "huber" (robust loss on the measurement residuals)
+  double huber_scale = 3.0;     ///< in standard deviations
+  // Measurement noise standard deviations: the residuals' weights.
+  double sigma_position_m = 0.01, sigma_attitude_rad = 0.005, sigma_velocity_mps = 0.02, sigma_rate_radps = 0.01;
+  int max_iterations = 100;
+  int threads = 1;
+};
+
+struct Parameter {
+  std::string name, unit;
+  double value = 0.0, standard_error = 0.0;
+  double lower_3sigma() const { return value - 3.0 * standard_error; }
+  double upper_3sigma() const { return value + 3.0 * standard_error; }
+};
+
+struct IdentificationResult {
+  std::vector<Parameter> equation_error;  ///< the first estimate
+  std::vector<Parameter> parameters;      ///< the final estimate (output error if enabled)
+  Eigen::MatrixXd correlation;            ///< of `parameters`
+  bool converged = false;                 ///< the final solver reported convergence
+  std::string solver_report;              ///< Ceres's brief report (or "linear least squares")
+  int iterations = 0;
+  double rms_normalised_residual = 0.0;   ///< residuals in units of their sigma
+  int nodes = 0, residual_count = 0, parameter_count = 0;
+  double solve_time_s = 0.0;
+};
+
+/// @throws InputError if the log belongs to another planform (fingerprint), the planform lacks mass
+///         properties or a propeller, or the log cannot determine the parameters (rank deficient).
+IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& options);
+
+}  // namespace aerobat::identification

@@ -1,0 +1,117 @@
+// `aerobat identify LOG --planform P`: the simple model's constants from a flight log.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "aerobat/aero/sweep.h"
+#include "aerobat/error.h"
+#include "aerobat/identification/identify.h"
+#include "aerobat/io/coefficients.h"
+#include "aerobat/io/files.h"
+#include "commands.h"
+
+namespace aerobat::cli {
+
+void add_identify_command(CLI::App& app, IdentifyArgs& a) {
+  CLI::App* cmd = app.add_subcommand("identify", "identify k_h, k_hp, k_v, k_vp (and options) from a flight log");
+  cmd->add_option("log", a.log, "flight log CSV (the format 'aerobat simulate' writes)")->required();
+  cmd->add_option("--planform", a.planform, "planform file the log was flown with")->required();
+  cmd->add_option("-o,--output", a.output, "coefficients file to write (default: <log stem>_identified.yaml)");
+  cmd->add_option("--summary", a.summary, "also write the summary (estimates, standard errors, correlations) here");
+  cmd->add_flag("--thrust-gain", a.thrust_gain, "also estimate a thrust gain c_T (F_x = c_T T)");
+  cmd->add_flag("--damping", a.damping, "also estimate linear damping d_x, d_y, d_z [kg/s]");
+  cmd->add_flag("--equation-error-only", a.equation_error_only, "skip the output-error refinement");
+  cmd->add_flag("--dense", a.dense, "dense QR instead of sparse Cholesky (SuiteSparse) for output error");
+  cmd->add_flag("--drop-nan", a.drop_nan, "drop rows with NaN instead of failing (the count is reported)");
+  cmd->add_option("--node-interval", a.node_interval_s, "multiple-shooting node spacing [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--loss", a.loss, "robust loss on the measurement residuals")->check(CLI::IsMember({"none", "huber"}))->capture_default_str();
+  cmd->add_option("--sigma-position", a.sigma_position_m, "position noise [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-attitude", a.sigma_attitude_rad, "attitude noise [rad]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-velocity", a.sigma_velocity_mps, "body velocity noise [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-rate", a.sigma_rate_radps, "body rate noise [rad/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--threads", a.threads, "Ceres threads")->check(CLI::Range(1, 64))->capture_default_str();
+}
+
+int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
+  (void)err;
+  const geometry::Planform planform = geometry::load_planform(a.planform);
+  identification::LogReadOptions read;
+  read.drop_nan_rows = a.drop_nan;
+  const identification::FlightLog log = identification::load_flight_log(a.log, read);
+  identification::IdentifyOptions o;
+  o.thrust_gain = a.thrust_gain;
+  o.linear_damping = a.damping;
+  o.output_error = !a.equation_error_only;
+  o.sparse = !a.dense;
+  o.node_interval_s = a.node_interval_s;
+  o.loss = a.loss;
+  o.sigma_position_m = a.sigma_position_m;
+  o.sigma_attitude_rad = a.sigma_attitude_rad;
+  o.sigma_velocity_mps = a.sigma_velocity_mps;
+  o.sigma_rate_radps = a.sigma_rate_radps;
+  o.threads = a.threads;
+  const identification::IdentificationResult r = identification::identify(log, planform, o);
+
+  std::ostringstream s;
+  char line[256];
+  s << "# aerobat identify: " << a.log << " (" << log.size() << " rows";
+  if (log.dropped_rows) s << ", " << log.dropped_rows << " NaN rows dropped";
+  s << ") with planform " << a.planform << "\n";
+  s << "solver: " << r.solver_report << "\n";
+  if (o.output_error) {
+    s << "multiple shooting: " << r.nodes << " nodes, " << r.parameter_count << " parameters, " << r.residual_count
+      << " residuals, RMS normalised residual " << r.rms_normalised_residual << "\n";
+  }
+  s << "parameter            equation error             final (+- 1 sigma)         3-sigma interval\n";
+  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+    const auto& p = r.parameters[i];
+    std::snprintf(line, sizeof line, "%-6s [%-5s]  %12.8g +- %-10.3g  %12.8g +- %-10.3g  [%.8g, %.8g]\n", p.name.c_str(),
+                  p.unit.c_str(), r.equation_error[i].value, r.equation_error[i].standard_error, p.value,
+                  p.standard_error, p.lower_3sigma(), p.upper_3sigma());
+    s << line;
+  }
+  s << "correlations:\n";
+  for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
+    s << "  " << r.parameters[static_cast<std::size_t>(i)].name << ":";
+    for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) {
+      std::snprintf(line, sizeof line, " %7.3f", r.correlation(i, j));
+      s << line;
+    }
+    s << "\n";
+  }
+  std::snprintf(line, sizeof line, "time %.3f s\n", r.solve_time_s);
+  s << line;
+  if (!r.converged) s << "WARNING: the solver did not report convergence; the estimates are not trustworthy\n";
+
+  // The coefficients file: the planform's lifting-line strips, with the identified simple model.
+  aero::PlanformSweepRequest request;
+  request.section_law = planform.solver.section_law;
+  request.stations = planform.solver.stations;
+  request.regularised_terms = planform.solver.regularised_terms;
+  for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * 3.14159265358979323846 / 180.0);
+  std::vector<aero::PlateCoefficients> plates;
+  for (const auto& sweep : aero::sweep_planform(planform, request)) plates.push_back(aero::fit_plate(planform, *sweep.plate, sweep.solutions));
+  aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value, r.parameters[3].value};
+  io::FitProvenance provenance;
+  provenance.solver = std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
+                      (o.output_error ? " (output error)" : " (equation error)") + "; strips from newton";
+  provenance.stations = planform.solver.stations;
+  provenance.section_law = geometry::to_string(planform.solver.section_law);
+  provenance.alpha_start_deg = 0;
+  provenance.alpha_stop_deg = 90;
+  provenance.alpha_step_deg = 1;
+  for (double value : {k.k_h_kg_m, k.k_hp_kg_m, k.k_v_kg_m, k.k_vp_kg_m}) {
+    if (!(value >= 0.0)) {
+      throw InputError(a.log, 0, "", "identified a negative constant; the log does not support the simple model",
+                       std::to_string(value));
+    }
+  }
+  const std::string path = a.output.empty() ? std::filesystem::path(a.log).stem().string() + "_identified.yaml" : a.output;
+  io::write_file_atomically(path, io::coefficients_yaml(planform, plates, provenance, &k));
+  if (!a.summary.empty()) io::write_file_atomically(a.summary, s.str());
+  out << s.str() << "wrote " << path << "\n";
+  return r.converged ? 0 : 1;
+}
+
+}  // namespace aerobat::cli

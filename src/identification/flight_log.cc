@@ -1,0 +1,145 @@
+#include "aerobat/identification/flight_log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+#include "aerobat/error.h"
+#include "aerobat/io/yaml_reader.h"
+
+namespace aerobat::identification {
+
+namespace {
+
+const char* const kRequired[] = {"t_s",     "x_m",     "y_m",     "z_m",     "qw",          "qx",
+                                 "qy",      "qz",      "u_B_mps", "v_B_mps", "w_B_mps",     "p_radps",
+                                 "q_radps", "r_radps", "thrust_N", "moment_x_Nm", "moment_y_Nm", "moment_z_Nm"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::stringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+void read_provenance(const std::string& line, FlightLog& log) {
+  const auto field = [&](const std::string& key) -> std::string {
+    const std::size_t at = line.find(key + "=");
+    if (at == std::string::npos) return "";
+    const std::size_t begin = at + key.size() + 1, end = line.find(';', begin);
+    return line.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  };
+  log.aircraft = field("aircraft");
+  const std::string hex = field("planform_fingerprint");
+  if (hex.size() == 16) log.planform_fingerprint = std::stoull(hex, nullptr, 16);
+}
+
+}  // namespace
+
+FlightLog parse_flight_log(const std::string& text, const std::string& source, const LogReadOptions& options) {
+  FlightLog log;
+  log.source = source;
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      read_provenance(line, log);
+      continue;
+    }
+    header = split(line);
+    break;
+  }
+  if (header.empty()) throw InputError(source, 0, "", "file is empty: expected a CSV header line with t_s, x_m, ...");
+  std::unordered_map<std::string, int> column;
+  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
+    if (column.count(header[i])) throw InputError(source, line_number, header[i], "duplicate column");
+    column[header[i]] = i;
+  }
+  for (const char* name : kRequired) {
+    if (!column.count(name)) throw InputError(source, line_number, name, "missing column (docs/scenario-format.md lists the log's columns)");
+  }
+  const bool has_rate = column.count("thrust_rate_Nps") && column.count("thrust_ddot_Nps2");
+  const bool has_accel = column.count("ax_B_mps2") && column.count("ay_B_mps2") && column.count("az_B_mps2");
+  log.has_thrust_polynomial = has_rate;
+
+  std::vector<std::string> used(std::begin(kRequired), std::end(kRequired));
+  if (has_rate) used.insert(used.end(), {"thrust_rate_Nps", "thrust_ddot_Nps2"});
+  if (has_accel) used.insert(used.end(), {"ax_B_mps2", "ay_B_mps2", "az_B_mps2"});
+  std::vector<int> used_line;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) {
+      throw InputError(source, line_number, "", "expected " + std::to_string(header.size()) + " columns",
+                       std::to_string(cells.size()));
+    }
+    std::unordered_map<std::string, double> v;
+    bool nan_row = false;
+    for (const std::string& name : used) {
+      const std::string& cell = cells[static_cast<std::size_t>(column[name])];
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end != cell.c_str() + cell.size()) throw InputError(source, line_number, name, "not a number", cell);
+      if (!std::isfinite(x)) {
+        if (!options.drop_nan_rows) {
+          throw InputError(source, line_number, name, "non-finite value (pass --drop-nan to drop such rows)", cell);
+        }
+        nan_row = true;
+      }
+      v[name] = x;
+    }
+    if (nan_row) {
+      ++log.dropped_rows;
+      continue;
+    }
+    if (!log.t_s.empty() && !(v["t_s"] > log.t_s.back())) {
+      throw InputError(source, line_number, "t_s", "time must increase strictly (previous " + std::to_string(log.t_s.back()) + " s)",
+                       cells[static_cast<std::size_t>(column["t_s"])]);
+    }
+    dynamics::RigidBodyState s;
+    s.p_I_m = {v["x_m"], v["y_m"], v["z_m"]};
+    const Eigen::Quaterniond q(v["qw"], v["qx"], v["qy"], v["qz"]);
+    if (!(std::abs(q.norm() - 1.0) < 1e-3)) throw InputError(source, line_number, "qw..qz", "quaternion is not of unit norm", std::to_string(q.norm()));
+    s.q_IB = q.normalized();
+    s.v_B_mps = {v["u_B_mps"], v["v_B_mps"], v["w_B_mps"]};
+    s.w_B_radps = {v["p_radps"], v["q_radps"], v["r_radps"]};
+    log.t_s.push_back(v["t_s"]);
+    log.state.push_back(s);
+    log.thrust_N.push_back(v["thrust_N"]);
+    log.thrust_rate_Nps.push_back(has_rate ? v["thrust_rate_Nps"] : 0.0);
+    log.thrust_ddot_Nps2.push_back(has_rate ? v["thrust_ddot_Nps2"] : 0.0);
+    log.moment_B_Nm.emplace_back(v["moment_x_Nm"], v["moment_y_Nm"], v["moment_z_Nm"]);
+    if (has_accel) log.specific_force_B_mps2.emplace_back(v["ax_B_mps2"], v["ay_B_mps2"], v["az_B_mps2"]);
+    used_line.push_back(line_number);
+  }
+  if (log.size() < 10) throw InputError(source, line_number, "", "needs at least 10 rows of data", std::to_string(log.size()));
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < log.size(); ++i) dt.push_back(log.t_s[i] - log.t_s[i - 1]);
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (std::size_t i = 0; i < dt.size(); ++i) {
+    if (dt[i] > options.max_gap_ratio * median) {
+      throw InputError(source, used_line[i + 1], "t_s",
+                       "gap of " + std::to_string(dt[i]) + " s (median step " + std::to_string(median) + " s)",
+                       std::to_string(log.t_s[i + 1]));
+    }
+  }
+  return log;
+}
+
+FlightLog load_flight_log(const std::string& path, const LogReadOptions& options) {
+  return parse_flight_log(io::yaml::read_text_file(path), path, options);
+}
+
+}  // namespace aerobat::identification

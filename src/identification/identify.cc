@@ -1,0 +1,351 @@
+#include "aerobat/identification/identify.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/QR>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "aerobat/dynamics/propeller.h"
+#include "aerobat/error.h"
+
+namespace aerobat::identification {
+
+namespace {
+
+constexpr double kGravity = dynamics::kStandardGravity_mps2;
+
+/// Everything the templated right-hand side needs that is not estimated.
+struct Model {
+  double mass = 0.0;
+  Eigen::Matrix3d J, J_inverse;
+  double rho_A = 0.0;        ///< rho * disc area, for the wake (eq. 2.13)
+  dynamics::PropellerModel rotor;
+  bool thrust_gain = false, damping = false;
+
+  int parameter_count() const { return 4 + (thrust_gain ? 1 : 0) + (damping ? 3 : 0); }
+  double wake(double T) const { return T > 0.0 ? std::sqrt(2.0 * T / rho_A) : 0.0; }
+};
+
+/// Rotates v by the unit quaternion q (w, x, y, z): q v q*.
+template <typename T>
+void rotate(const T* q, const T* v, T* out) {
+  const T w = q[0], x = q[1], y = q[2], z = q[3];
+  const T tx = T(2) * (y * v[2] - z * v[1]), ty = T(2) * (z * v[0] - x * v[2]), tz = T(2) * (x * v[1] - y * v[0]);
+  out[0] = v[0] + w * tx + (y * tz - z * ty);
+  out[1] = v[1] + w * ty + (z * tx - x * tz);
+  out[2] = v[2] + w * tz + (x * ty - y * tx);
+}
+
+/// The simple model on the rigid body (eqs. 2.7-2.14, 3.3-3.6), state x = (p, q, v, w): 13 entries.
+template <typename T>
+void derivative(const Model& m, const T* x, const T* theta, double thrust, const Eigen::Vector3d& moment, T* dx) {
+  using std::sqrt;
+  T q[4] = {x[3], x[4], x[5], x[6]};
+  const T norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (T& c : q) c /= norm;
+  const T* v = x + 7;
+  const T* w = x + 10;
+  rotate(q, v, dx);  // p' = R v
+  dx[3] = T(-0.5) * (x[4] * w[0] + x[5] * w[1] + x[6] * w[2]);
+  dx[4] = T(0.5) * (x[3] * w[0] + x[5] * w[2] - x[6] * w[1]);
+  dx[5] = T(0.5) * (x[3] * w[1] + x[6] * w[0] - x[4] * w[2]);
+  dx[6] = T(0.5) * (x[3] * w[2] + x[4] * w[1] - x[5] * w[0]);
+  const T vp = T(m.wake(thrust)), eps(1e-30);
+  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
+  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
+  T F[3] = {T(thrust), -(theta[2] * n_v + theta[3] * n_vp) * v[1], -(theta[0] * n_h + theta[1] * n_hp) * v[2]};
+  int k = 4;
+  if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
+  if (m.damping) {
+    for (int i = 0; i < 3; ++i) F[i] -= theta[k + i] * v[i];
+  }
+  const T q_conj[4] = {q[0], -q[1], -q[2], -q[3]};
+  const T g_I[3] = {T(0), T(0), T(kGravity)};
+  T g_B[3];
+  rotate(q_conj, g_I, g_B);
+  const T wxv[3] = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2], w[0] * v[1] - w[1] * v[0]};
+  for (int i = 0; i < 3; ++i) dx[7 + i] = -wxv[i] + F[i] / T(m.mass) + g_B[i];
+  const Eigen::Vector3d h_r = m.rotor.rotor_angular_momentum_B(thrust);
+  T H[3];
+  for (int i = 0; i < 3; ++i) H[i] = T(m.J(i, 0)) * w[0] + T(m.J(i, 1)) * w[1] + T(m.J(i, 2)) * w[2] + T(h_r[i]);
+  const T torque[3] = {-(w[1] * H[2] - w[2] * H[1]) + T(moment[0]), -(w[2] * H[0] - w[0] * H[2]) + T(moment[1]),
+                       -(w[0] * H[1] - w[1] * H[0]) + T(moment[2])};
+  for (int i = 0; i < 3; ++i) {
+    dx[10 + i] = T(m.J_inverse(i, 0)) * torque[0] + T(m.J_inverse(i, 1)) * torque[1] + T(m.J_inverse(i, 2)) * torque[2];
+  }
+}
+
+/// One step of the simulator's own scheme: RK4, thrust from its (T, T', T'') polynomial at the stages
+/// that RK4 sees (or linear between samples), moment held, quaternion renormalised.
+template <typename T>
+void rk4_step(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
+  double thrust[3];
+  if (log.has_thrust_polynomial) {
+    const double T0 = log.thrust_N[i], T1 = log.thrust_rate_Nps[i], T2 = log.thrust_ddot_Nps2[i];
+    thrust[0] = T0 + 0.5 * h * T1;                     // stage 2
+    thrust[1] = T0 + 0.5 * h * T1 + 0.25 * h * h * T2;  // stage 3
+    thrust[2] = T0 + h * T1 + 0.5 * h * h * T2;        // stage 4
+  } else {
+    const double T0 = log.thrust_N[i], Tn = log.thrust_N[i + 1];
+    thrust[0] = thrust[1] = 0.5 * (T0 + Tn);
+    thrust[2] = Tn;
+  }
+  const Eigen::Vector3d& M = log.moment_B_Nm[i];
+  T k1[13], k2[13], k3[13], k4[13], s[13];
+  derivative(m, x, theta, log.thrust_N[i], M, k1);
+  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(0.5 * h) * k1[j];
+  derivative(m, s, theta, thrust[0], M, k2);
+  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(0.5 * h) * k2[j];
+  derivative(m, s, theta, thrust[1], M, k3);
+  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(h) * k3[j];
+  derivative(m, s, theta, thrust[2], M, k4);
+  for (int j = 0; j < 13; ++j) x[j] += T(h / 6.0) * (k1[j] + T(2) * (k2[j] + k3[j]) + k4[j]);
+  using std::sqrt;
+  const T n = sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]);
+  for (int j = 3; j < 7; ++j) x[j] /= n;
+}
+
+/// 12 weighted residuals of a state against a measured one: position, attitude (2 vec(q_m* q)),
+/// velocity, rate.
+template <typename T>
+void state_residual(const T* x, const dynamics::RigidBodyState& meas, const double* inv_sigma, T* r) {
+  for (int i = 0; i < 3; ++i) r[i] = (x[i] - T(meas.p_I_m[i])) * T(inv_sigma[0]);
+  const double mw = meas.q_IB.w(), mx = meas.q_IB.x(), my = meas.q_IB.y(), mz = meas.q_IB.z();
+  // e = q_m^* (x) q; its vector part is half the small rotation from the measured attitude.
+  const T ew = T(mw) * x[3] + T(mx) * x[4] + T(my) * x[5] + T(mz) * x[6];
+  const T ex = T(mw) * x[4] - T(mx) * x[3] - T(my) * x[6] + T(mz) * x[5];
+  const T ey = T(mw) * x[5] - T(my) * x[3] - T(mz) * x[4] + T(mx) * x[6];
+  const T ez = T(mw) * x[6] - T(mz) * x[3] - T(mx) * x[5] + T(my) * x[4];
+  const T sign = ew < T(0) ? T(-2) : T(2);
+  r[3] = sign * ex * T(inv_sigma[1]);
+  r[4] = sign * ey * T(inv_sigma[1]);
+  r[5] = sign * ez * T(inv_sigma[1]);
+  for (int i = 0; i < 3; ++i) r[6 + i] = (x[7 + i] - T(meas.v_B_mps[i])) * T(inv_sigma[2]);
+  for (int i = 0; i < 3; ++i) r[9 + i] = (x[10 + i] - T(meas.w_B_radps[i])) * T(inv_sigma[3]);
+}
+
+/// A multiple-shooting interval: from node j's state through samples [begin, end), measurement
+/// residuals at each sample, and (unless last) the continuity residual against node j + 1.
+struct ShootingInterval {
+  const Model* model;
+  const FlightLog* log;
+  std::size_t begin, end;
+  bool last;
+  double inv_sigma[4];
+  double continuity_weight;
+
+  template <typename T>
+  bool operator()(T const* const* blocks, T* residuals) const {
+    T x[13];
+    for (int i = 0; i < 3; ++i) x[i] = blocks[0][i];
+    for (int i = 0; i < 4; ++i) x[3 + i] = blocks[1][i];
+    for (int i = 0; i < 3; ++i) x[7 + i] = blocks[2][i];
+    for (int i = 0; i < 3; ++i) x[10 + i] = blocks[3][i];
+    const T* theta = blocks[4];
+    T* r = residuals;
+    for (std::size_t i = begin; i < end; ++i) {
+      state_residual(x, log->state[i], inv_sigma, r);
+      r += 12;
+      if (i + 1 < log->size() && (i + 1 < end || !last)) rk4_step(*model, x, theta, *log, i, log->t_s[i + 1] - log->t_s[i]);
+    }
+    if (!last) {
+      // x is now the prediction at sample `end`, node j + 1's: match it (weighted far above the noise).
+      T node[13];
+      for (int i = 0; i < 3; ++i) node[i] = blocks[5][i];
+      for (int i = 0; i < 4; ++i) node[3 + i] = blocks[6][i];
+      for (int i = 0; i < 3; ++i) node[7 + i] = blocks[7][i];
+      for (int i = 0; i < 3; ++i) node[10 + i] = blocks[8][i];
+      T c[12];
+      // Continuity: difference of the two states, in the same 12 coordinates.
+      for (int i = 0; i < 3; ++i) c[i] = x[i] - node[i];
+      const T ew = node[3] * x[3] + node[4] * x[4] + node[5] * x[5] + node[6] * x[6];
+      const T sign = ew < T(0) ? T(-2) : T(2);
+      c[3] = sign * (node[3] * x[4] - node[4] * x[3] - node[5] * x[6] + node[6] * x[5]);
+      c[4] = sign * (node[3] * x[5] - node[5] * x[3] - node[6] * x[4] + node[4] * x[6]);
+      c[5] = sign * (node[3] * x[6] - node[6] * x[3] - node[4] * x[5] + node[5] * x[4]);
+      for (int i = 0; i < 6; ++i) c[6 + i] = x[7 + i] - node[7 + i];
+      const double scale[4] = {inv_sigma[0], inv_sigma[1], inv_sigma[2], inv_sigma[3]};
+      for (int i = 0; i < 12; ++i) r[i] = c[i] * T(scale[i / 3] * continuity_weight);
+    }
+    return true;
+  }
+};
+
+std::vector<Parameter> named(const Model& m, const double* theta, const Eigen::VectorXd& errors) {
+  std::vector<Parameter> out = {{"k_h", "kg/m"}, {"k_hp", "kg/m"}, {"k_v", "kg/m"}, {"k_vp", "kg/m"}};
+  if (m.thrust_gain) out.push_back({"thrust_gain", "-"});
+  if (m.damping) {
+    out.push_back({"d_x", "kg/s"});
+    out.push_back({"d_y", "kg/s"});
+    out.push_back({"d_z", "kg/s"});
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].value = theta[i];
+    out[i].standard_error = errors[static_cast<Eigen::Index>(i)];
+  }
+  return out;
+}
+
+/// Equation error: m (v' + w x v - R^T g) = F_b(theta), linear in theta, from finite-difference (or
+/// accelerometer) accelerations. Returns the estimate and its standard errors.
+std::vector<Parameter> equation_error(const Model& m, const FlightLog& log, std::vector<double>& theta) {
+  const int n = m.parameter_count();
+  const std::size_t N = log.size();
+  std::vector<Eigen::RowVectorXd> rows;
+  std::vector<double> rhs;
+  for (std::size_t i = 1; i + 1 < N; ++i) {
+    const dynamics::RigidBodyState& s = log.state[i];
+    const Eigen::Vector3d v = s.v_B_mps, w = s.w_B_radps;
+    Eigen::Vector3d force_per_mass;  // F_b / m
+    if (!log.specific_force_B_mps2.empty()) {
+      force_per_mass = log.specific_force_B_mps2[i];
+    } else {
+      const Eigen::Vector3d v_dot = (log.state[i + 1].v_B_mps - log.state[i - 1].v_B_mps) / (log.t_s[i + 1] - log.t_s[i - 1]);
+      force_per_mass = v_dot + w.cross(v) - s.q_IB.conjugate() * Eigen::Vector3d(0, 0, kGravity);
+    }
+    const double T = log.thrust_N[i], vp = m.wake(T);
+    const double n_h = std::hypot(v.x(), v.z()), n_hp = std::hypot(v.x() + vp, v.z());
+    const double n_v = std::hypot(v.x(), v.y()), n_vp = std::hypot(v.x() + vp, v.y());
+    for (int axis = 0; axis < 3; ++axis) {
+      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
+      double b = m.mass * force_per_mass[axis];
+      if (axis == 0) {
+        if (!m.thrust_gain && !m.damping) continue;  // nothing to learn from F_x = T
+        if (m.thrust_gain) row[4] = T; else b -= T;
+      } else if (axis == 1) {
+        row[2] = -n_v * v.y();
+        row[3] = -n_vp * v.y();
+      } else {
+        row[0] = -n_h * v.z();
+        row[1] = -n_hp * v.z();
+      }
+      if (m.damping) row[4 + (m.thrust_gain ? 1 : 0) + axis] = -v[axis];
+      rows.push_back(row);
+      rhs.push_back(b);
+    }
+  }
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), n);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    A.row(static_cast<Eigen::Index>(r)) = rows[r];
+    b[static_cast<Eigen::Index>(r)] = rhs[r];
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  if (qr.rank() < n) {
+    throw InputError(log.source, 0, "", "the log does not excite every parameter (equation-error rank " +
+                                            std::to_string(qr.rank()) + " of " + std::to_string(n) + ")");
+  }
+  const Eigen::VectorXd x = qr.solve(b);
+  const double s2 = (A * x - b).squaredNorm() / std::max<double>(1.0, static_cast<double>(A.rows() - n));
+  const Eigen::VectorXd errors = (s2 * (A.transpose() * A).inverse()).diagonal().cwiseSqrt();
+  theta.assign(x.data(), x.data() + n);
+  return named(m, theta.data(), errors);
+}
+
+}  // namespace
+
+IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& o) {
+  if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
+    throw InputError(log.source, 1, "planform_fingerprint",
+                     "the log was recorded for '" + log.aircraft + "', not for the planform '" + planform.name + "'");
+  }
+  if (!planform.mass || !planform.propeller) {
+    throw InputError(planform.source_file, 0, planform.mass ? "propeller" : "mass_properties",
+                     "identification needs the planform's mass_properties and propeller");
+  }
+  if (!(o.node_interval_s > 0.0)) throw InputError("", 0, "--node-interval", "must be > 0", std::to_string(o.node_interval_s));
+  Model m{planform.mass->mass_kg, planform.mass->inertia_B_kg_m2, planform.mass->inertia_B_kg_m2.inverse(),
+          planform.air_density_kg_m3 * planform.propeller->disc_area_m2(), dynamics::PropellerModel::from_planform(planform),
+          o.thrust_gain, o.linear_damping};
+  IdentificationResult result;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> theta;
+  result.equation_error = equation_error(m, log, theta);
+  result.parameters = result.equation_error;
+  result.solver_report = "linear least squares (equation error)";
+  result.converged = true;
+  const int n = m.parameter_count();
+  result.correlation = Eigen::MatrixXd::Identity(n, n);
+  if (!o.output_error) {
+    result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+
+  // Multiple shooting: a node every node_interval_s, its state the log's measurement to start with.
+  const std::size_t N = log.size();
+  std::vector<std::size_t> nodes = {0};
+  for (std::size_t i = 1; i < N; ++i) {
+    if (log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - 1e-12 && i + 1 < N) nodes.push_back(i);
+  }
+  std::vector<std::array<double, 13>> x(nodes.size());
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    const dynamics::RigidBodyState& s = log.state[nodes[j]];
+    x[j] = {s.p_I_m.x(), s.p_I_m.y(), s.p_I_m.z(), s.q_IB.w(), s.q_IB.x(), s.q_IB.y(), s.q_IB.z(),
+            s.v_B_mps.x(), s.v_B_mps.y(), s.v_B_mps.z(), s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z()};
+  }
+  ceres::Problem problem;
+  const double inv_sigma[4] = {1.0 / o.sigma_position_m, 1.0 / o.sigma_attitude_rad, 1.0 / o.sigma_velocity_mps,
+                               1.0 / o.sigma_rate_radps};
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    const bool last = j + 1 == nodes.size();
+    auto* interval = new ShootingInterval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, 1e3};
+    std::copy(inv_sigma, inv_sigma + 4, interval->inv_sigma);
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<ShootingInterval, 8>(interval);
+    for (int size : {3, 4, 3, 3}) cost->AddParameterBlock(size);
+    cost->AddParameterBlock(n);
+    if (!last) {
+      for (int size : {3, 4, 3, 3}) cost->AddParameterBlock(size);
+    }
+    const std::size_t samples = interval->end - interval->begin;
+    cost->SetNumResiduals(static_cast<int>(12 * samples + (last ? 0 : 12)));
+    std::vector<double*> blocks = {&x[j][0], &x[j][3], &x[j][7], &x[j][10], theta.data()};
+    if (!last) {
+      for (int offset : {0, 3, 7, 10}) blocks.push_back(&x[j + 1][static_cast<std::size_t>(offset)]);
+    }
+    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    problem.AddResidualBlock(cost, loss, blocks);
+    problem.SetManifold(&x[j][3], new ceres::QuaternionManifold);
+    result.residual_count += static_cast<int>(12 * samples + (last ? 0 : 12));
+  }
+  result.nodes = static_cast<int>(nodes.size());
+  result.parameter_count = 13 * result.nodes + n;
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = o.sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
+  options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  options.max_num_iterations = o.max_iterations;
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  options.num_threads = o.threads;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  result.solver_report = summary.BriefReport();
+  result.iterations = static_cast<int>(summary.iterations.size());
+  const double dof = std::max(1.0, static_cast<double>(result.residual_count - result.parameter_count));
+  result.rms_normalised_residual = std::sqrt(2.0 * summary.final_cost / static_cast<double>(result.residual_count));
+
+  ceres::Covariance::Options covariance_options;
+  covariance_options.num_threads = o.threads;
+  ceres::Covariance covariance(covariance_options);
+  Eigen::VectorXd errors = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  const std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+  if (covariance.Compute(blocks, &problem)) {
+    Eigen::MatrixXd C(n, n);
+    covariance.GetCovarianceBlock(theta.data(), theta.data(), C.data());
+    // Residuals are whitened by the stated sigmas; scale by the reduced chi-square so that wrong sigmas
+    // do not make the intervals wrong.
+    C *= 2.0 * summary.final_cost / dof;
+    errors = C.diagonal().cwiseSqrt();
+    result.correlation = C.array() / (errors * errors.transpose()).array();
+  }
+  result.parameters = named(m, theta.data(), errors);
+  result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace aerobat::identification
