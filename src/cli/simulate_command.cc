@@ -39,13 +39,19 @@ int run_simulate(const SimulateArgs& a, std::ostream& out, std::ostream& err) {
   if (s.result.diverged) {
     out << "DIVERGED at t = " << s.result.diverged_at_s << " s: " << s.result.reason << "\n";
   }
+  char after[160];
+  if (s.rms_position_error_after_transient_m > 0.0 || s.max_position_error_after_transient_m > 0.0) {
+    std::snprintf(after, sizeof after, "after %.3g s: RMS %.3g m, max %.3g m", scenario.transient_s,
+                  s.rms_position_error_after_transient_m, s.max_position_error_after_transient_m);
+  } else {
+    std::snprintf(after, sizeof after, "no samples after %.3g s", scenario.transient_s);
+  }
   std::snprintf(line, sizeof line,
-                "position error: RMS %.3g m, max %.3g m; after %.3g s: RMS %.3g m, max %.3g m\n"
+                "position error (true state): RMS %.3g m, max %.3g m; %s\n"
                 "max attitude error %.3g deg; peak angular acceleration %.3g rad/s^2 (in hover %.3g rad/s^2)\n"
                 "peak moment %.3g N m, peak thrust %.3g N; Lyapunov increases %ld; infeasible look-ups %ld, "
                 "fallbacks %ld\nreal-time factor %.0fx (%.3g s wall)\n",
-                s.rms_position_error_m, s.max_position_error_m, scenario.transient_s,
-                s.rms_position_error_after_transient_m, s.max_position_error_after_transient_m,
+                s.rms_position_error_m, s.max_position_error_m, after,
                 s.max_attitude_error_rad * 57.29577951308232, s.peak_angular_acceleration_radps2,
                 s.peak_angular_acceleration_in_hover_radps2, s.peak_moment_Nm, s.peak_thrust_N, s.lyapunov_increases,
                 s.infeasible_steps, s.fallback_steps, s.real_time_factor, s.wall_time_s);

@@ -31,6 +31,7 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
   const std::string type = yaml::name(probe.required("type"));
   if (type == "helix") {
     probe.restrict_to({"type", "centre_m", "radius_m", "rate_radps", "climb_mps", "duration_s"}, "a helix");
+    if (!(yaml::finite(probe.required("rate_radps")) != 0.0)) probe.required("rate_radps").fail("must be non-zero");
     return std::make_shared<control::HelixTrajectory>(
         yaml::vector3(probe.required("centre_m")), yaml::positive(probe.required("radius_m")),
         yaml::finite(probe.required("rate_radps")), yaml::finite_or(probe, "climb_mps", 0.0),
@@ -60,7 +61,7 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
       p.beta_rad = yaml::finite_or(m, "beta_deg", 0.0) * kDegToRad;
       p.hold_s = yaml::finite_or(m, "hold_s", 0.0);
       if (!(p.hold_s >= 0.0)) m.required("hold_s").fail("must be >= 0");
-      p.transition_s = yaml::optional_positive(m, "transition_s").value_or(2.0);
+      p.transition_s = yaml::optional_positive(m, "transition_s").value_or(control::Waypoint{}.transition_s);
       points.push_back(p);
     }
     return control::waypoint_trajectory(points);
@@ -163,7 +164,15 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   s.options.duration_s = s.trajectory->duration_s();
   if (const auto g = m.optional("controller")) read_gains(*g, s.gains);
   if (const auto e = m.optional("estimator")) read_noise(*e, s.noise);
-  if (const auto sim = m.optional("simulation")) read_simulation(*sim, s);
+  if (const auto sim = m.optional("simulation")) {
+    read_simulation(*sim, s);
+    if (s.options.control_at_stages && s.noise.any()) {
+      yaml::Map(*sim, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust", "max_moment_Nm",
+                       "transient_s", "divergence_position_m", "log_every"})
+          .required("control_at_stages")
+          .fail("the controller then sees the true state: it cannot be combined with estimator noise");
+    }
+  }
   return s;
 }
 
@@ -183,7 +192,7 @@ void write_row(std::ostream& os, const StepRecord& r) {
   char buffer[2048];
   const auto& s = r.state;
   const Eigen::Quaterniond qd(r.control.lookup.R_d);
-  const Eigen::Vector3d e = r.control.position_error_I_m;
+  const Eigen::Vector3d e = s.p_I_m - r.reference.p_I[0];  // true position error
   std::snprintf(buffer, sizeof buffer,
                 // State and inputs at full precision: identification replays them (identification/).
                 "%.10g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,"
@@ -249,7 +258,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
   }
   const auto start = std::chrono::steady_clock::now();
   sum.result = run_closed_loop(plant, controller, *sc.trajectory, estimator, sc.options, [&](const StepRecord& r) {
-    const double e = r.control.position_error_I_m.norm();
+    const double e = (r.state.p_I_m - r.reference.p_I[0]).norm();  // true error (the controller's sees the noise)
     sum2 += e * e;
     ++n;
     sum.max_position_error_m = std::max(sum.max_position_error_m, e);

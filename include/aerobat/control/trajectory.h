@@ -82,7 +82,7 @@ struct Waypoint {
   Eigen::Vector3d p_I_m = Eigen::Vector3d::Zero();
   double beta_rad = 0.0;
   double hold_s = 0.0;        ///< >= 0
-  double transition_s = 1.0;  ///< > 0, time to reach the next waypoint (ignored for the last)
+  double transition_s = 2.0;  ///< > 0, time to reach the next waypoint (ignored for the last)
 };
 
 /// Rest-to-rest transitions between held waypoints (all derivatives zero at each waypoint).
