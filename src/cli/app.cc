@@ -1,6 +1,7 @@
 #include "aerobat/cli/app.h"
 
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
 #include <iostream>
 #include <sstream>
@@ -68,6 +69,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 }
 
 int run(int argc, char** argv) {
+  // Ceres reports through glog; the CLI reports through its own one-line messages and summaries.
+  FLAGS_minloglevel = google::GLOG_ERROR;
+  FLAGS_logtostderr = true;
   std::vector<std::string> args(argv + 1, argv + argc);
   return run(args, std::cout, std::cerr);
 }

@@ -57,6 +57,7 @@ struct SimulateArgs {
 struct IdentifyArgs {
   std::string log, planform, output, summary;
   bool thrust_gain = false, damping = false, equation_error_only = false, dense = false, drop_nan = false;
+  bool rotation_from_log = false;
   double node_interval_s = 0.5;
   std::string loss = "none";
   double sigma_position_m = 0.01, sigma_attitude_rad = 0.005, sigma_velocity_mps = 0.02, sigma_rate_radps = 0.01;

@@ -22,6 +22,8 @@ void add_identify_command(CLI::App& app, IdentifyArgs& a) {
   cmd->add_flag("--thrust-gain", a.thrust_gain, "also estimate a thrust gain c_T (F_x = c_T T)");
   cmd->add_flag("--damping", a.damping, "also estimate linear damping d_x, d_y, d_z [kg/s]");
   cmd->add_flag("--equation-error-only", a.equation_error_only, "skip the output-error refinement");
+  cmd->add_flag("--rotation-from-log", a.rotation_from_log,
+                "output error on position and velocity only, attitude and rates from the log (for aircraft with aerodynamic moments the simple model lacks)");
   cmd->add_flag("--dense", a.dense, "dense QR instead of sparse Cholesky (SuiteSparse) for output error");
   cmd->add_flag("--drop-nan", a.drop_nan, "drop rows with NaN instead of failing (the count is reported)");
   cmd->add_option("--node-interval", a.node_interval_s, "multiple-shooting node spacing [s]")->check(CLI::PositiveNumber)->capture_default_str();
@@ -43,6 +45,7 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   o.thrust_gain = a.thrust_gain;
   o.linear_damping = a.damping;
   o.output_error = !a.equation_error_only;
+  o.rotation_from_log = a.rotation_from_log;
   o.sparse = !a.dense;
   o.node_interval_s = a.node_interval_s;
   o.loss = a.loss;
@@ -56,7 +59,7 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   std::ostringstream s;
   char line[256];
   s << "# aerobat identify: " << a.log << " (" << log.size() << " rows";
-  if (log.dropped_rows) s << ", " << log.dropped_rows << " NaN rows dropped";
+  if (log.dropped_rows) s << ", dropped rows with NaN: " << log.dropped_rows;
   s << ") with planform " << a.planform << "\n";
   s << "solver: " << r.solver_report << "\n";
   if (o.output_error) {
@@ -101,17 +104,23 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   provenance.alpha_start_deg = 0;
   provenance.alpha_stop_deg = 90;
   provenance.alpha_step_deg = 1;
-  for (double value : {k.k_h_kg_m, k.k_hp_kg_m, k.k_v_kg_m, k.k_vp_kg_m}) {
-    if (!(value >= 0.0)) {
-      throw InputError(a.log, 0, "", "identified a negative constant; the log does not support the simple model",
-                       std::to_string(value));
-    }
+  // A negative constant is physically meaningless for the model (a plate that pushes along the flow):
+  // report it with the whole summary, and write no coefficients file that a model would then use.
+  std::string negative;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!(r.parameters[i].value >= 0.0)) negative += (negative.empty() ? "" : ", ") + r.parameters[i].name;
+  }
+  if (!negative.empty()) {
+    out << s.str();
+    if (!a.summary.empty()) io::write_file_atomically(a.summary, s.str());
+    throw InputError(a.log, 0, negative, "identified negative constants: the log does not determine the simple model "
+                                         "(too little excitation, or the aircraft is not the simple model); no file written");
   }
   const std::string path = a.output.empty() ? std::filesystem::path(a.log).stem().string() + "_identified.yaml" : a.output;
   io::write_file_atomically(path, io::coefficients_yaml(planform, plates, provenance, &k));
   if (!a.summary.empty()) io::write_file_atomically(a.summary, s.str());
   out << s.str() << "wrote " << path << "\n";
-  return r.converged ? 0 : 1;
+  return r.converged ? 0 : 1;  // as --strict elsewhere: an unconverged estimate is not one to rely on
 }
 
 }  // namespace aerobat::cli

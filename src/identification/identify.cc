@@ -173,6 +173,103 @@ struct ShootingInterval {
   }
 };
 
+/// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14) with the optional terms.
+template <typename T>
+void body_force(const Model& m, const T* v, const T* theta, double thrust, T* F) {
+  using std::sqrt;
+  const T vp = T(m.wake(thrust)), eps(1e-30);
+  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
+  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
+  F[0] = T(thrust);
+  F[1] = -(theta[2] * n_v + theta[3] * n_vp) * v[1];
+  F[2] = -(theta[0] * n_h + theta[1] * n_hp) * v[2];
+  int k = 4;
+  if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
+  if (m.damping) {
+    for (int i = 0; i < 3; ++i) F[i] -= theta[k + i] * v[i];
+  }
+}
+
+/// Attitude and rate from the log at sample i plus a fraction s of the step (slerp / linear).
+struct Rotation {
+  Eigen::Quaterniond q;
+  Eigen::Vector3d w;
+};
+Rotation logged_rotation(const FlightLog& log, std::size_t i, double s) {
+  if (s == 0.0 || i + 1 >= log.size()) return {log.state[i].q_IB, log.state[i].w_B_radps};
+  return {log.state[i].q_IB.slerp(s, log.state[i + 1].q_IB),
+          (1.0 - s) * log.state[i].w_B_radps + s * log.state[i + 1].w_B_radps};
+}
+
+/// Translational state (p_I, v_B) with the attitude and rate taken from the log: an aerodynamic moment
+/// the model lacks (the finite-section plant's) then cannot spoil the force fit.
+template <typename T>
+void translational_derivative(const Model& m, const T* x, const T* theta, double thrust, const Rotation& r, T* dx) {
+  const T q[4] = {T(r.q.w()), T(r.q.x()), T(r.q.y()), T(r.q.z())};
+  rotate(q, x + 3, dx);
+  T F[3];
+  body_force(m, x + 3, theta, thrust, F);
+  const Eigen::Vector3d g_B = r.q.conjugate() * Eigen::Vector3d(0, 0, kGravity);
+  const T* v = x + 3;
+  const T w[3] = {T(r.w.x()), T(r.w.y()), T(r.w.z())};
+  const T wxv[3] = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2], w[0] * v[1] - w[1] * v[0]};
+  for (int i = 0; i < 3; ++i) dx[3 + i] = -wxv[i] + F[i] / T(m.mass) + T(g_B[i]);
+}
+
+template <typename T>
+void translational_rk4(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
+  double thrust[3];
+  if (log.has_thrust_polynomial) {
+    const double T0 = log.thrust_N[i], T1 = log.thrust_rate_Nps[i], T2 = log.thrust_ddot_Nps2[i];
+    thrust[0] = T0 + 0.5 * h * T1;
+    thrust[1] = T0 + 0.5 * h * T1 + 0.25 * h * h * T2;
+    thrust[2] = T0 + h * T1 + 0.5 * h * h * T2;
+  } else {
+    thrust[0] = thrust[1] = 0.5 * (log.thrust_N[i] + log.thrust_N[i + 1]);
+    thrust[2] = log.thrust_N[i + 1];
+  }
+  const Rotation r0 = logged_rotation(log, i, 0.0), rh = logged_rotation(log, i, 0.5);
+  T k1[6], k2[6], k3[6], k4[6], s[6];
+  translational_derivative(m, x, theta, log.thrust_N[i], r0, k1);
+  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(0.5 * h) * k1[j];
+  translational_derivative(m, s, theta, thrust[0], rh, k2);
+  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(0.5 * h) * k2[j];
+  translational_derivative(m, s, theta, thrust[1], rh, k3);
+  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(h) * k3[j];
+  translational_derivative(m, s, theta, thrust[2], logged_rotation(log, i + 1, 0.0), k4);
+  for (int j = 0; j < 6; ++j) x[j] += T(h / 6.0) * (k1[j] + T(2) * (k2[j] + k3[j]) + k4[j]);
+}
+
+/// The translational shooting interval: 6 residuals per sample (position, body velocity) and 6 of
+/// continuity.
+struct TranslationalInterval {
+  const Model* model;
+  const FlightLog* log;
+  std::size_t begin, end;
+  bool last;
+  double inv_sigma_p, inv_sigma_v, continuity_weight;
+
+  template <typename T>
+  bool operator()(T const* const* blocks, T* residuals) const {
+    T x[6];
+    for (int i = 0; i < 3; ++i) x[i] = blocks[0][i];
+    for (int i = 0; i < 3; ++i) x[3 + i] = blocks[1][i];
+    const T* theta = blocks[2];
+    T* r = residuals;
+    for (std::size_t i = begin; i < end; ++i) {
+      for (int k = 0; k < 3; ++k) r[k] = (x[k] - T(log->state[i].p_I_m[k])) * T(inv_sigma_p);
+      for (int k = 0; k < 3; ++k) r[3 + k] = (x[3 + k] - T(log->state[i].v_B_mps[k])) * T(inv_sigma_v);
+      r += 6;
+      if (i + 1 < log->size() && (i + 1 < end || !last)) translational_rk4(*model, x, theta, *log, i, log->t_s[i + 1] - log->t_s[i]);
+    }
+    if (!last) {
+      for (int k = 0; k < 3; ++k) r[k] = (x[k] - blocks[3][k]) * T(inv_sigma_p * continuity_weight);
+      for (int k = 0; k < 3; ++k) r[3 + k] = (x[3 + k] - blocks[4][k]) * T(inv_sigma_v * continuity_weight);
+    }
+    return true;
+  }
+};
+
 std::vector<Parameter> named(const Model& m, const double* theta, const Eigen::VectorXd& errors) {
   std::vector<Parameter> out = {{"k_h", "kg/m"}, {"k_hp", "kg/m"}, {"k_v", "kg/m"}, {"k_vp", "kg/m"}};
   if (m.thrust_gain) out.push_back({"thrust_gain", "-"});
@@ -279,6 +376,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t i = 1; i < N; ++i) {
     if (log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - 1e-12 && i + 1 < N) nodes.push_back(i);
   }
+  const bool translational = o.rotation_from_log;
   std::vector<std::array<double, 13>> x(nodes.size());
   for (std::size_t j = 0; j < nodes.size(); ++j) {
     const dynamics::RigidBodyState& s = log.state[nodes[j]];
@@ -288,7 +386,29 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   ceres::Problem problem;
   const double inv_sigma[4] = {1.0 / o.sigma_position_m, 1.0 / o.sigma_attitude_rad, 1.0 / o.sigma_velocity_mps,
                                1.0 / o.sigma_rate_radps};
-  for (std::size_t j = 0; j < nodes.size(); ++j) {
+  for (std::size_t j = 0; translational && j < nodes.size(); ++j) {
+    const bool last = j + 1 == nodes.size();
+    auto* interval = new TranslationalInterval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2], 1e3};
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<TranslationalInterval, 8>(interval);
+    cost->AddParameterBlock(3);
+    cost->AddParameterBlock(3);
+    cost->AddParameterBlock(n);
+    if (!last) {
+      cost->AddParameterBlock(3);
+      cost->AddParameterBlock(3);
+    }
+    const std::size_t samples = interval->end - interval->begin;
+    cost->SetNumResiduals(static_cast<int>(6 * samples + (last ? 0 : 6)));
+    std::vector<double*> blocks = {&x[j][0], &x[j][7], theta.data()};
+    if (!last) {
+      blocks.push_back(&x[j + 1][0]);
+      blocks.push_back(&x[j + 1][7]);
+    }
+    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    problem.AddResidualBlock(cost, loss, blocks);
+    result.residual_count += static_cast<int>(6 * samples + (last ? 0 : 6));
+  }
+  for (std::size_t j = 0; !translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
     auto* interval = new ShootingInterval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, 1e3};
     std::copy(inv_sigma, inv_sigma + 4, interval->inv_sigma);
@@ -310,7 +430,9 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
     result.residual_count += static_cast<int>(12 * samples + (last ? 0 : 12));
   }
   result.nodes = static_cast<int>(nodes.size());
-  result.parameter_count = 13 * result.nodes + n;
+  // Free parameters: 12 per node in the full state (the quaternion has 3 degrees of freedom), 6 in the
+  // translational one.
+  result.parameter_count = (translational ? 6 : 12) * result.nodes + n;
 
   ceres::Solver::Options options;
   options.linear_solver_type = o.sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;

@@ -62,7 +62,7 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
                               const FitProvenance& provenance, const aero::SimpleModelConstants* simple_override) {
   YAML::Emitter y;
   y.SetDoublePrecision(12);
-  y << YAML::Comment("aerobat coefficients file (docs/coefficients-format.md); written by `aerobat fit`");
+  y << YAML::Comment("aerobat coefficients file (docs/coefficients-format.md); solver.name says what produced it");
   y << YAML::BeginMap;
   y << YAML::Key << "format" << YAML::Value << "aerobat-coefficients/1";
   y << YAML::Key << "planform" << YAML::Value << YAML::BeginMap;

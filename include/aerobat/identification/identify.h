@@ -18,6 +18,9 @@ struct IdentifyOptions {
   bool thrust_gain = false;     ///< also estimate c_T in F_x = c_T T
   bool linear_damping = false;  ///< also estimate d_x, d_y, d_z in F -= diag(d) v_B
   bool output_error = true;     ///< refine the equation-error estimate by multiple shooting
+  /// Output error on the translational state only, with attitude and rate taken from the log: for logs
+  /// of an aircraft with aerodynamic moments the simple model lacks (e.g. the finite-section plant).
+  bool rotation_from_log = false;
   bool sparse = true;           ///< SPARSE_NORMAL_CHOLESKY (SuiteSparse); false: DENSE_QR
   double node_interval_s = 0.5; ///< multiple-shooting node spacing
   std::string loss = "none";    ///< "none" or "huber" (robust loss on the measurement residuals)
