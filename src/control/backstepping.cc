@@ -31,6 +31,21 @@ J1 with_rate(double x, double x_dot) {
 constexpr double kNodes[4] = {0.069431844202973712, 0.33000947820757187, 0.66999052179242813, 0.93056815579702629};
 constexpr double kWeights[4] = {0.17392742256872693, 0.32607257743127307, 0.32607257743127307, 0.17392742256872693};
 
+/// a = sin(theta) / theta and b = (1 - cos(theta)) / theta^2 of exp(hat(w)) = I + a hat(w) + b hat(w)^2
+/// at theta^2 = |w|^2, with the Taylor series below 1e-4 rad: the coefficients of exp_so3 (lie.h), for
+/// rotating vectors without forming the matrix.
+struct RodriguesCoefficients {
+  J1 a, b;
+};
+RodriguesCoefficients rodrigues_coefficients(const J1& theta2) {
+  if (theta2.a < 1e-8) {
+    return {J1(1.0) - theta2 / J1(6.0) + theta2 * theta2 / J1(120.0),
+            J1(0.5) - theta2 / J1(24.0) + theta2 * theta2 / J1(720.0)};
+  }
+  const J1 theta = sqrt(theta2);
+  return {sin(theta) / theta, (J1(1.0) - cos(theta)) / theta2};
+}
+
 }  // namespace
 
 void ControllerGains::validate() const {
@@ -137,21 +152,38 @@ ControllerOutput BacksteppingController::compute(const TrajectorySample& ref, co
                                                       Eigen::Vector3d(p12_ * ed + p22_ * edd));
   const Vec3<J1> psiJ = log_so3<J1>(Mat3<J1>(RdJ.transpose() * RJ));
   const J1 tauJ = TJ - TdJ;
-  Mat3<J1> G_R = Mat3<J1>::Zero();
-  Vec3<J1> G_T = Vec3<J1>::Zero();
+  // X = G_R^T B^T P gamma / m and Y = G_T . B^T P gamma / m with the geodesic R_s = R_d exp(s psi),
+  // T_s = T_d + s tau, and
+  //   G_R = int_0^1 R_s (-hat(F_b) + dF_b/dw hat(w_s)) ds,   G_T = int_0^1 R_s dF_b/dT ds,   w_s = R_s^T u
+  // (d Phi / ds = D_delta Phi(R_s) psi + dPhi/dT tau for Phi = R F_b(R^T u, T)). Only these two
+  // contractions of G_R and G_T are used, so the quadrature works on vectors: with
+  // b_s = R_s^T B^T P gamma = exp(-s psi) (R_d^T B^T P gamma),
+  //   G_R^T B^T P gamma = int F_b x b_s - w_s x (dF_b/dw^T b_s) ds,   G_T . B^T P gamma = int dF_b/dT . b_s ds,
+  // and exp(-s psi) v = v - a_s s psi x v + b_s s^2 psi x (psi x v) (Rodrigues) needs the two cross
+  // products of each vector once for all nodes. No 3 x 3 product is formed per node; these are the
+  // matrix form's sums in another order.
+  const Vec3<J1> c = RdJ.transpose() * BPg;
+  const Vec3<J1> u_d = RdJ.transpose() * uJ;
+  const Vec3<J1> psi_c = psiJ.cross(c), psi_psi_c = psiJ.cross(psi_c);
+  const Vec3<J1> psi_u = psiJ.cross(u_d), psi_psi_u = psiJ.cross(psi_u);
+  const J1 psi2 = psiJ.squaredNorm();
+  Vec3<J1> GRt_BPg = Vec3<J1>::Zero();
+  J1 GT_BPg(0.0);
   for (int q = 0; q < 4; ++q) {
-    // The geodesic R_s = R_d exp(s psi), T_s = T_d + s tau; d Phi / ds = D_delta Phi(R_s) psi + dPhi/dT tau
-    // with D_delta Phi = R_s (-hat(F_b) + dF_b/dw hat(w_s)) for Phi = R F_b(R^T u, T).
     const J1 s(kNodes[q]);
-    const Mat3<J1> Rs = RdJ * exp_so3<J1>(Vec3<J1>(psiJ * s));
-    const Vec3<J1> ws = Rs.transpose() * uJ;
+    const RodriguesCoefficients r = rodrigues_coefficients(s * s * psi2);
+    const J1 a_s = r.a * s, b_ss = r.b * s * s;
+    const Vec3<J1> b = c - a_s * psi_c + b_ss * psi_psi_c;
+    const Vec3<J1> ws = u_d - a_s * psi_u + b_ss * psi_psi_u;
     const J1 Ts = TdJ + s * tauJ;
-    const Vec3<J1> F = model_.force<J1>(ws, Ts);
-    G_R += J1(kWeights[q]) * (Rs * (-hat<J1>(F) + model_.d_dw<J1>(ws, Ts) * hat<J1>(ws)));
-    G_T += J1(kWeights[q]) * (Rs * model_.d_dT<J1>(ws, Ts));
+    const ForceModel::Speeds<J1> speeds = model_.speeds<J1>(ws, Ts);  // shared by F_b and its partials
+    const Vec3<J1> F = model_.force_at<J1>(ws, Ts, speeds);
+    const Mat3<J1> F_w = model_.d_dw_at<J1>(ws, speeds);
+    GRt_BPg += J1(kWeights[q]) * (F.cross(b) - ws.cross(Vec3<J1>(F_w.transpose() * b)));
+    GT_BPg += J1(kWeights[q]) * model_.d_dT_at<J1>(ws, speeds).dot(b);
   }
-  const Vec3<J1> XJ = G_R.transpose() * BPg / J1(mass);
-  const J1 YJ = G_T.dot(BPg) / J1(mass);
+  const Vec3<J1> XJ = GRt_BPg / J1(mass);
+  const J1 YJ = GT_BPg / J1(mass);
   Eigen::Vector3d psi, X, X_dot;
   for (int i = 0; i < 3; ++i) {
     psi[i] = psiJ[i].a;

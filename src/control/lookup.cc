@@ -63,25 +63,66 @@ Mat3<S> rot_z(const S& a) {
   return R;
 }
 
+/// sin(a) and cos(a) together: the same values as the scalar type's own sin and cos (taylor.h for
+/// Taylor2), with one std::sin and one std::cos of the value instead of one of each per entry of a
+/// rotation matrix.
+template <typename S>
+struct SinCos {
+  S s, c;
+};
+SinCos<double> sin_cos(double a) { return {std::sin(a), std::cos(a)}; }
+template <int N>
+SinCos<ceres::Jet<double, N>> sin_cos(const ceres::Jet<double, N>& a) {
+  const double s = std::sin(a.a), c = std::cos(a.a);
+  return {ceres::Jet<double, N>(s, c * a.v), ceres::Jet<double, N>(c, -s * a.v)};
+}
+/// The Taylor2 sin and cos of a from those of its value.
+SinCos<J2> sin_cos(const J2& a, const SinCos<double>& of_value) {
+  const double s = of_value.s, c = of_value.c;
+  return {chain(a, s, c, -s), chain(a, c, -s, -c)};
+}
+SinCos<J2> sin_cos(const J2& a) { return sin_cos(a, sin_cos(a.v)); }
+
+/// rot_y from the sine and cosine.
+template <typename S>
+Mat3<S> rot_y(const SinCos<S>& a) {
+  Mat3<S> R;
+  R << a.c, S(0), a.s, S(0), S(1), S(0), -a.s, S(0), a.c;
+  return R;
+}
+
 // --- Coordinated ---------------------------------------------------------------------------------
+
+/// The velocity frame R_v = [x_v y_v z_v] (x_v = u / |u|, y_v along x_v x f) and the speed V = |u|: the
+/// part of the coordinated construction that does not depend on alpha, built once per look-up.
+template <typename S>
+struct VelocityFrame {
+  Mat3<S> R_v;
+  S V;
+};
+
+template <typename S>
+VelocityFrame<S> velocity_frame(const Vec3<S>& f, const Vec3<S>& u) {
+  VelocityFrame<S> frame;
+  frame.V = u.norm();
+  const Vec3<S> x_v = u / frame.V;
+  const Vec3<S> c = x_v.cross(f);
+  const Vec3<S> y_v = c / c.norm();
+  const Vec3<S> z_v = x_v.cross(y_v);
+  frame.R_v << x_v, y_v, z_v;
+  return frame;
+}
 
 /// The coordinated construction at angle of attack alpha: R_d, T and the residual of the body-z
 /// equation, F_bh(w, T) - f . z_b (eq. 5.1 and the lift balance).
 template <typename S>
-S coordinated_at(const Vec3<S>& f, const Vec3<S>& u, const S& alpha, const ForceModel& m, Mat3<S>* R_out, S* T_out) {
-  using std::cos;
-  using std::sin;
-  const S V = u.norm();
-  const Vec3<S> x_v = u / V;
-  const Vec3<S> c = x_v.cross(f);
-  const Vec3<S> y_v = c / c.norm();
-  const Vec3<S> z_v = x_v.cross(y_v);
-  Mat3<S> R_v;
-  R_v << x_v, y_v, z_v;
-  const Mat3<S> R = R_v * rot_y(alpha);
+S coordinated_at(const VelocityFrame<S>& frame, const Vec3<S>& f, const S& alpha, const ForceModel& m, Mat3<S>* R_out,
+                 S* T_out) {
+  const SinCos<S> a = sin_cos(alpha);
+  const Mat3<S> R = frame.R_v * rot_y(a);
   const Vec3<S> x_b = R.col(0), z_b = R.col(2);
   const S T = f.dot(x_b);  // |f| cos(phi - alpha)
-  const Vec3<S> w(V * cos(alpha), S(0), V * sin(alpha));
+  const Vec3<S> w(frame.V * a.c, S(0), frame.V * a.s);
   if (R_out) *R_out = R;
   if (T_out) *T_out = T;
   return m.force(w, T).z() - f.dot(z_b);
@@ -95,12 +136,45 @@ S yaw_of(const S& beta) {
   return beta - S(1.57079632679489661923);
 }
 
+/// R_z(yaw) R_x(phi) R_y(theta) (3-1-2) from the sines and cosines, with the two matrix products written
+/// out. Every entry of each product has at most two non-zero terms, and the factors are kept in the
+/// order of the full product, so this is the same value as rot_z * rot_x * rot_y (the dropped terms are
+/// products with exact zeros) at a fraction of the cost.
 template <typename S>
-Vec3<S> beta_residual(const Vec3<S>& z, const Vec3<S>& f, const Vec3<S>& u, const S& beta, const ForceModel& m,
-                      Mat3<S>* R_out) {
-  const Mat3<S> R = rot_z(yaw_of(beta)) * rot_x(z[0]) * rot_y(z[1]);
-  if (R_out) *R_out = R;
-  return R * m.force(Vec3<S>(R.transpose() * u), z[2]) - f;
+Mat3<S> rot_zxy(const SinCos<S>& z, const SinCos<S>& x, const SinCos<S>& y) {
+  const S nsz = -z.s, nsx = -x.s, nsy = -y.s;
+  // A = R_z R_x, row by row (its last row is [0, sin, cos]).
+  const S a01 = nsz * x.c, a02 = nsz * nsx;
+  const S a11 = z.c * x.c, a12 = z.c * nsx;
+  Mat3<S> R;
+  R(0, 0) = z.c * y.c + a02 * nsy;
+  R(0, 1) = a01;
+  R(0, 2) = z.c * y.s + a02 * y.c;
+  R(1, 0) = z.s * y.c + a12 * nsy;
+  R(1, 1) = a11;
+  R(1, 2) = z.s * y.s + a12 * y.c;
+  R(2, 0) = x.c * nsy;
+  R(2, 1) = x.s;
+  R(2, 2) = x.c * y.c;
+  return R;
+}
+
+/// A x for a matrix of plain numbers and a Taylor2 vector: each product scales value and derivatives
+/// alike (a third of the work of promoting A to Taylor2).
+Vec3<J2> constant_times(const Eigen::Matrix3d& A, const Vec3<J2>& x) {
+  Vec3<J2> y;
+  for (int i = 0; i < 3; ++i) {
+    y[i] = J2(A(i, 0) * x[0].v + A(i, 1) * x[1].v + A(i, 2) * x[2].v,
+              A(i, 0) * x[0].d1 + A(i, 1) * x[1].d1 + A(i, 2) * x[2].d1,
+              A(i, 0) * x[0].d2 + A(i, 1) * x[1].d2 + A(i, 2) * x[2].d2);
+  }
+  return y;
+}
+
+/// The residual of the three force equations, R F_b(R^T u, T) - f, at the attitude R of (yaw, phi, theta).
+template <typename S>
+Vec3<S> beta_residual(const Mat3<S>& R, const S& T, const Vec3<S>& f, const Vec3<S>& u, const ForceModel& m) {
+  return R * m.force(Vec3<S>(R.transpose() * u), T) - f;
 }
 
 /// For a roll phi: pitch theta and thrust from the body x and z equations; returns the body-y residual.
@@ -174,10 +248,16 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
   const double phi = std::atan2(c, (u / V).dot(f));
   double lo = 0.0, hi = phi, alpha = std::clamp(alpha_guess_, 1e-6 * phi, phi * (1 - 1e-12));
   out.converged = false;
+  const VelocityFrame<J1> frame = velocity_frame<J1>(f.cast<J1>(), u.cast<J1>());
+  const Vec3<J1> f1 = f.cast<J1>();
+  double slope = 0.0;
+  bool have_slope = false;  // the slope at the final alpha, when the last evaluation was there
   for (int it = 0; it < 100; ++it) {
-    const J1 g = coordinated_at<J1>(f.cast<J1>(), u.cast<J1>(), J1(alpha, 0), m, nullptr, nullptr);
+    const J1 g = coordinated_at<J1>(frame, f1, J1(alpha, 0), m, nullptr, nullptr);
     if (std::abs(g.a) < 1e-13 * (1.0 + f.norm())) {
       out.converged = true;
+      slope = g.v[0];
+      have_slope = true;
       break;
     }
     (g.a > 0 ? lo : hi) = alpha;  // g(0) > 0 > g(phi)
@@ -192,13 +272,14 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
   }
   alpha_guess_ = alpha;
   // Implicit derivatives: two chord steps in second-order Jets with the double slope at the root.
-  const double slope = coordinated_at<J1>(f.cast<J1>(), u.cast<J1>(), J1(alpha, 0), m, nullptr, nullptr).v[0];
-  const Vec3<J2> fJ = taylor(req.force_I_N), uJ = taylor(req.velocity_I_mps);
+  if (!have_slope) slope = coordinated_at<J1>(frame, f1, J1(alpha, 0), m, nullptr, nullptr).v[0];
+  const Vec3<J2> fJ = taylor(req.force_I_N);
+  const VelocityFrame<J2> frameJ = velocity_frame<J2>(fJ, taylor(req.velocity_I_mps));
   J2 aJ(alpha);
-  for (int k = 0; k < 2; ++k) aJ = aJ - coordinated_at<J2>(fJ, uJ, aJ, m, nullptr, nullptr) / J2(slope);
+  for (int k = 0; k < 2; ++k) aJ = aJ - coordinated_at<J2>(frameJ, fJ, aJ, m, nullptr, nullptr) / J2(slope);
   Mat3<J2> R;
   J2 T;
-  coordinated_at<J2>(fJ, uJ, aJ, m, &R, &T);
+  coordinated_at<J2>(frameJ, fJ, aJ, m, &R, &T);
   unpack(R, T, out);
   out.angle_rad = alpha;
   out.feasible = out.T_d >= 0.0;  // phi - alpha > 90 deg would need negative thrust (fig. 5-3)
@@ -207,26 +288,27 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
 
 // --- Beta-coordinated ----------------------------------------------------------------------------
 
-namespace {
-
-using J3 = ceres::Jet<double, 3>;
-
-/// Residual of the three force equations and its exact Jacobian in (phi, theta, T).
-Eigen::Vector3d beta_residual_and_jacobian(const Eigen::Vector3d& z, const LookupRequest& req, const ForceModel& m,
-                                           Eigen::Matrix3d* jacobian) {
-  Vec3<J3> zj;
-  for (int i = 0; i < 3; ++i) zj[i] = J3(z[i], i);
-  const Vec3<J3> rj = beta_residual<J3>(zj, req.force_I_N.value.cast<J3>(), req.velocity_I_mps.value.cast<J3>(),
-                                        J3(req.beta_rad[0]), m, nullptr);
-  Eigen::Vector3d r;
-  for (int i = 0; i < 3; ++i) {
-    r[i] = rj[i].a;
-    jacobian->row(i) = rj[i].v.transpose();
-  }
-  return r;
+/// The Newton step's residual and its Jacobian in (phi, theta, T), analytic: with
+/// R = R_z R_x(phi) R_y(theta), w = R^T u and r = R F_b(w, T) - f,
+///   dR/dphi = R hat(a), a = R_y^T e_x = (cos theta, 0, sin theta);   dR/dtheta = R hat(e_y);
+///   dr/dq = R (n x F_b - dF_b/dw (n x w)) for the axis n = a or e_y of q = phi or theta;
+///   dr/dT = R dF_b/dT.
+/// The force and both partials share one set of square roots (ForceModel::speeds).
+Eigen::Vector3d BetaCoordinatedLookup::residual_and_jacobian(const Eigen::Vector3d& z, double sin_yaw, double cos_yaw,
+                                                             const Eigen::Vector3d& f, const Eigen::Vector3d& u,
+                                                             const ForceModel& m, Eigen::Matrix3d* jacobian) {
+  const SinCos<double> pitch = sin_cos(z[1]);
+  const Eigen::Matrix3d R = rot_zxy(SinCos<double>{sin_yaw, cos_yaw}, sin_cos(z[0]), pitch);
+  const Eigen::Vector3d w = R.transpose() * u;
+  const ForceModel::Speeds<double> speeds = m.speeds<double>(w, z[2]);
+  const Eigen::Vector3d F = m.force_at<double>(w, z[2], speeds);
+  const Eigen::Matrix3d F_w = m.d_dw_at<double>(w, speeds);
+  const Eigen::Vector3d a(pitch.c, 0.0, pitch.s), e_y = Eigen::Vector3d::UnitY();
+  jacobian->col(0) = R * (a.cross(F) - F_w * a.cross(w));
+  jacobian->col(1) = R * (e_y.cross(F) - F_w * e_y.cross(w));
+  jacobian->col(2) = R * m.d_dT_at<double>(w, speeds);
+  return R * F - f;
 }
-
-}  // namespace
 
 /// The thesis's method: for each roll the pitch and thrust, then a bracketed search on the roll.
 bool BetaCoordinatedLookup::line_search(const LookupRequest& req, const ForceModel& m, Eigen::Vector3d* z) {
@@ -286,37 +368,50 @@ bool BetaCoordinatedLookup::line_search(const LookupRequest& req, const ForceMod
 LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const ForceModel& m) {
   LookupResult out;
   const double scale = 1.0 + req.force_I_N.value.norm();
+  const Eigen::Vector3d& f = req.force_I_N.value;
+  const Eigen::Vector3d& u = req.velocity_I_mps.value;
+  const double yaw = yaw_of(req.beta_rad[0]), sin_yaw = std::sin(yaw), cos_yaw = std::cos(yaw);
   Eigen::Matrix3d jacobian;
   // Fast path while tracking: Newton on the three equations from the previous solution (quadratic, 1-3
-  // steps); the bracketed line search otherwise, or when Newton does not settle.
+  // steps); the bracketed line search otherwise, or when Newton does not settle. Each iterate costs one
+  // evaluation of the residual and Jacobian: the one that meets the tolerance is also the acceptance
+  // test, and its Jacobian is the one the implicit derivatives below need.
   Eigen::Vector3d z(phi_guess_, theta_guess_, T_guess_);
   bool newton_ok = has_guess_;
+  bool have_jacobian_at_z = false;
   for (int it = 0; newton_ok && it < 6; ++it) {
-    const Eigen::Vector3d r = beta_residual_and_jacobian(z, req, m, &jacobian);
-    if (r.norm() < 1e-13 * scale) break;
+    const Eigen::Vector3d r = residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian);
+    if (r.norm() < 1e-13 * scale) {
+      have_jacobian_at_z = true;  // converged: below 1e-13 (1 + |f|) it also passes the 1e-12 acceptance
+      break;
+    }
     const Eigen::Vector3d step = jacobian.partialPivLu().solve(-r);
     if (!step.allFinite() || step.head<2>().norm() > 0.2) newton_ok = false;
     z += step;
     if (it == 5) newton_ok = false;
   }
-  if (newton_ok) newton_ok = beta_residual_and_jacobian(z, req, m, &jacobian).norm() < 1e-12 * scale && z[2] > -1e-9;
+  if (newton_ok) newton_ok = z[2] > -1e-9;
   out.converged = newton_ok || line_search(req, m, &z);
+  if (!newton_ok) have_jacobian_at_z = false;  // the line search moved z
   phi_guess_ = z[0];
   theta_guess_ = z[1];
   T_guess_ = z[2];
   has_guess_ = out.converged;
 
   // Implicit derivatives of (phi, theta, T): two chord steps with the exact double Jacobian.
-  beta_residual_and_jacobian(z, req, m, &jacobian);
-  const Mat3<J2> inverse = jacobian.inverse().cast<J2>();
+  if (!have_jacobian_at_z) residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian);
+  const Eigen::Matrix3d inverse = jacobian.inverse();
   const Vec3<J2> fJ = taylor(req.force_I_N), uJ = taylor(req.velocity_I_mps);
-  const J2 betaJ = taylor(req.beta_rad[0], req.beta_rad[1], req.beta_rad[2]);
+  // The value of beta's yaw is `yaw`: its sine and cosine are already known.
+  const SinCos<J2> yawJ =
+      sin_cos(yaw_of(taylor(req.beta_rad[0], req.beta_rad[1], req.beta_rad[2])), SinCos<double>{sin_yaw, cos_yaw});
   Vec3<J2> zJ;
   zJ << J2(z[0]), J2(z[1]), J2(z[2]);
-  for (int k = 0; k < 2; ++k) zJ = zJ - inverse * beta_residual<J2>(zJ, fJ, uJ, betaJ, m, nullptr);
-  Mat3<J2> R;
-  beta_residual<J2>(zJ, fJ, uJ, betaJ, m, &R);
-  unpack(R, zJ[2], out);
+  for (int k = 0; k < 2; ++k) {
+    const Mat3<J2> R = rot_zxy(yawJ, sin_cos(zJ[0]), sin_cos(zJ[1]));
+    zJ = zJ - constant_times(inverse, beta_residual<J2>(R, zJ[2], fJ, uJ, m));
+  }
+  unpack(rot_zxy(yawJ, sin_cos(zJ[0]), sin_cos(zJ[1])), zJ[2], out);
   out.angle_rad = z[0];
   out.feasible = out.T_d >= 0.0;
   return out;

@@ -35,27 +35,53 @@ FiniteSectionModel::FiniteSectionModel(const aero::AerodynamicConstants& constan
   }
 }
 
+namespace {
+
+/// The in-plane speed of a strip that has the fraction f of its width in the wake (eqs. 2.7-2.10 per
+/// strip): (1 - f) |(a, b)| + f |(a + v_p, b)|. Most strips lie wholly outside (f = 0) or inside (f = 1)
+/// the wake, and for them only the one speed they use is computed. sqrt rather than std::hypot: the
+/// speeds are far from overflow and underflow, and glibc's hypot costs several times a square root.
+inline double in_plane_speed(double a, double b, double wake_mps, double f) {
+  const double outside = f < 1.0 ? std::sqrt(a * a + b * b) : 0.0;
+  if (f == 0.0) return outside;
+  const double a_p = a + wake_mps;
+  const double inside = std::sqrt(a_p * a_p + b * b);
+  return f == 1.0 ? inside : (1.0 - f) * outside + f * inside;
+}
+
+}  // namespace
+
 Wrench FiniteSectionModel::wrench(const Eigen::Vector3d& v, const Eigen::Vector3d& w, double wake_mps) const {
   const double wake = options_.wake_term ? wake_mps : 0.0;
   const Eigen::Vector3d w_used = options_.angular_velocity_term ? w : Eigen::Vector3d::Zero();
-  Wrench out;
+  // Each strip's force has one non-zero component (F_z on the horizontal plate, F_y on the vertical one),
+  // so the strip velocity u = v + w x p (eq. 2.15 without the wake), the force and the moment p x F are
+  // written out for that component and summed in scalars.
+  double force_y = 0.0, force_z = 0.0, moment_x = 0.0, moment_y = 0.0, moment_z = 0.0;
   const int n = static_cast<int>(K_.size());
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = p_B_m_.col(i);
-    const Eigen::Vector3d u = v + w_used.cross(p);  // eq. 2.15 without the wake
-    const double f = in_wake_[i];
-    Eigen::Vector3d F = Eigen::Vector3d::Zero();
-    if (i < horizontal_count_) {
-      // Horizontal plate: normal z, in-plane speed from (u_x, u_z) (eqs. 2.7, 2.9 per strip).
-      const double speed = (1.0 - f) * std::hypot(u.x(), u.z()) + f * std::hypot(u.x() + wake, u.z());
-      F.z() = -K_[i] * speed * u.z();
-    } else {
-      const double speed = (1.0 - f) * std::hypot(u.x(), u.y()) + f * std::hypot(u.x() + wake, u.y());
-      F.y() = -K_[i] * speed * u.y();
-    }
-    out.force_B_N += F;
-    out.moment_B_Nm += p.cross(F);
+  for (int i = 0; i < horizontal_count_; ++i) {
+    // Horizontal plate: normal z, in-plane speed from (u_x, u_z).
+    const double px = p_B_m_(0, i), py = p_B_m_(1, i), pz = p_B_m_(2, i);
+    const double ux = v.x() + (w_used.y() * pz - w_used.z() * py);
+    const double uz = v.z() + (w_used.x() * py - w_used.y() * px);
+    const double F = -K_[i] * in_plane_speed(ux, uz, wake, in_wake_[i]) * uz;
+    force_z += F;
+    moment_x += py * F;  // p x (0, 0, F) = (p_y F, -p_x F, 0)
+    moment_y -= px * F;
   }
+  for (int i = horizontal_count_; i < n; ++i) {
+    // Vertical plate: normal y, in-plane speed from (u_x, u_y).
+    const double px = p_B_m_(0, i), py = p_B_m_(1, i), pz = p_B_m_(2, i);
+    const double ux = v.x() + (w_used.y() * pz - w_used.z() * py);
+    const double uy = v.y() + (w_used.z() * px - w_used.x() * pz);
+    const double F = -K_[i] * in_plane_speed(ux, uy, wake, in_wake_[i]) * uy;
+    force_y += F;
+    moment_x -= pz * F;  // p x (0, F, 0) = (-p_z F, 0, p_x F)
+    moment_z += px * F;
+  }
+  Wrench out;
+  out.force_B_N = Eigen::Vector3d(0.0, force_y, force_z);
+  out.moment_B_Nm = Eigen::Vector3d(moment_x, moment_y, moment_z);
   return out;
 }
 

@@ -81,6 +81,9 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     k.T1_dot = held.thrust_ddot_Nps2;
     return k;
   };
+  // The reference at the end of step n is the reference at the start of step n + 1: sampled once, used
+  // for step n's divergence check and as step n + 1's reference (the trajectory is a pure function of t).
+  control::TrajectorySample reference = ref0;
   for (long n = 0; n < steps; ++n) {
     const double t = static_cast<double>(n) * o.dt_s, h = o.dt_s;
     StepRecord rec;
@@ -88,7 +91,7 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     rec.state = x.s;
     rec.thrust_N = x.T;
     rec.thrust_rate_Nps = x.T1;
-    rec.reference = trajectory.sample(t);
+    rec.reference = reference;
     // Controller on the estimator's view of the state (sampled control), or inside the stages.
     if (!o.control_at_stages) {
       control::ControllerInput in{estimator.measure(x.s), x.T, x.T1};
@@ -120,7 +123,8 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     }
     if (on_step) on_step(rec);
     ++result.steps;
-    const double error = (x.s.p_I_m - trajectory.sample(t + h).p_I[0]).norm();
+    reference = trajectory.sample(static_cast<double>(n + 1) * o.dt_s);  // at t + h (to rounding of t + h)
+    const double error = (x.s.p_I_m - reference.p_I[0]).norm();
     if (!(error <= o.divergence_position_m) || !x.s.valid() || !std::isfinite(x.T)) {
       result.diverged = true;
       result.diverged_at_s = t + h;

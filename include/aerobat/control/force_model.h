@@ -9,6 +9,9 @@
 
 namespace aerobat::control {
 
+class BacksteppingController;
+class BetaCoordinatedLookup;
+
 struct ForceModel {
   aero::SimpleModelConstants k;
   double air_density_kg_m3 = 1.225;
@@ -25,43 +28,71 @@ struct ForceModel {
   /// Body force F_b = [T, F_bv, F_bh] at body velocity w [m/s] and thrust T [N] (eqs. 2.11, 2.12, 2.14).
   template <typename S>
   Vec3<S> force(const Vec3<S>& w, const S& T) const {
-    using std::sqrt;
-    const S vp = wake(T), eps(1e-30);
-    const S n_h = sqrt(w.x() * w.x() + w.z() * w.z() + eps);
-    const S n_hp = sqrt((w.x() + vp) * (w.x() + vp) + w.z() * w.z() + eps);
-    const S n_v = sqrt(w.x() * w.x() + w.y() * w.y() + eps);
-    const S n_vp = sqrt((w.x() + vp) * (w.x() + vp) + w.y() * w.y() + eps);
-    return Vec3<S>(T, -(S(k.k_v_kg_m) * n_v + S(k.k_vp_kg_m) * n_vp) * w.y(),
-                   -(S(k.k_h_kg_m) * n_h + S(k.k_hp_kg_m) * n_hp) * w.z());
+    return force_at(w, T, speeds(w, T));
   }
 
   /// dF_b / dw (3 x 3).
   template <typename S>
   Mat3<S> d_dw(const Vec3<S>& w, const S& T) const {
-    using std::sqrt;
-    const S vp = wake(T), eps(1e-30);
-    const S xp = w.x() + vp;
-    const S n_h = sqrt(w.x() * w.x() + w.z() * w.z() + eps), n_hp = sqrt(xp * xp + w.z() * w.z() + eps);
-    const S n_v = sqrt(w.x() * w.x() + w.y() * w.y() + eps), n_vp = sqrt(xp * xp + w.y() * w.y() + eps);
-    const S kh(k.k_h_kg_m), khp(k.k_hp_kg_m), kv(k.k_v_kg_m), kvp(k.k_vp_kg_m);
-    Mat3<S> J = Mat3<S>::Zero();
-    J(1, 0) = -(kv * w.x() / n_v + kvp * xp / n_vp) * w.y();
-    J(1, 1) = -(kv * (n_v + w.y() * w.y() / n_v) + kvp * (n_vp + w.y() * w.y() / n_vp));
-    J(2, 0) = -(kh * w.x() / n_h + khp * xp / n_hp) * w.z();
-    J(2, 2) = -(kh * (n_h + w.z() * w.z() / n_h) + khp * (n_hp + w.z() * w.z() / n_hp));
-    return J;
+    return d_dw_at(w, speeds(w, T));
   }
 
   /// dF_b / dT (through the thrust itself and the wake, dv_p/dT = 1 / (rho A v_p)).
   template <typename S>
   Vec3<S> d_dT(const Vec3<S>& w, const S& T) const {
+    return d_dT_at(w, speeds(w, T));
+  }
+
+ private:
+  // The force and its two partial derivatives share the wake and the four in-plane speeds. The
+  // controller's quadrature and the beta-coordinated look-up's Newton step need all three at the same
+  // point, so they compute the speeds once (five square roots instead of thirteen) and call the *_at
+  // forms directly. The public functions above are these same expressions, so the results are identical.
+  friend class BacksteppingController;
+  friend class BetaCoordinatedLookup;
+
+  /// Wake v_p, x + v_p, and the in-plane speeds of eqs. 2.7-2.10 (with the 1e-30 floor).
+  template <typename S>
+  struct Speeds {
+    S vp, xp, n_h, n_hp, n_v, n_vp;
+  };
+
+  template <typename S>
+  Speeds<S> speeds(const Vec3<S>& w, const S& T) const {
     using std::sqrt;
-    const S vp = wake(T), eps(1e-30);
-    if (!(value_of(vp) > 0.0)) return Vec3<S>(S(1), S(0), S(0));
-    const S dvp = S(1) / (S(air_density_kg_m3 * disc_area_m2) * vp);
-    const S xp = w.x() + vp;
-    const S n_hp = sqrt(xp * xp + w.z() * w.z() + eps), n_vp = sqrt(xp * xp + w.y() * w.y() + eps);
-    return Vec3<S>(S(1), -S(k.k_vp_kg_m) * xp / n_vp * w.y() * dvp, -S(k.k_hp_kg_m) * xp / n_hp * w.z() * dvp);
+    Speeds<S> s;
+    const S eps(1e-30);
+    s.vp = wake(T);
+    s.xp = w.x() + s.vp;
+    s.n_h = sqrt(w.x() * w.x() + w.z() * w.z() + eps);
+    s.n_hp = sqrt(s.xp * s.xp + w.z() * w.z() + eps);
+    s.n_v = sqrt(w.x() * w.x() + w.y() * w.y() + eps);
+    s.n_vp = sqrt(s.xp * s.xp + w.y() * w.y() + eps);
+    return s;
+  }
+
+  template <typename S>
+  Vec3<S> force_at(const Vec3<S>& w, const S& T, const Speeds<S>& s) const {
+    return Vec3<S>(T, -(S(k.k_v_kg_m) * s.n_v + S(k.k_vp_kg_m) * s.n_vp) * w.y(),
+                   -(S(k.k_h_kg_m) * s.n_h + S(k.k_hp_kg_m) * s.n_hp) * w.z());
+  }
+
+  template <typename S>
+  Mat3<S> d_dw_at(const Vec3<S>& w, const Speeds<S>& s) const {
+    const S kh(k.k_h_kg_m), khp(k.k_hp_kg_m), kv(k.k_v_kg_m), kvp(k.k_vp_kg_m);
+    Mat3<S> J = Mat3<S>::Zero();
+    J(1, 0) = -(kv * w.x() / s.n_v + kvp * s.xp / s.n_vp) * w.y();
+    J(1, 1) = -(kv * (s.n_v + w.y() * w.y() / s.n_v) + kvp * (s.n_vp + w.y() * w.y() / s.n_vp));
+    J(2, 0) = -(kh * w.x() / s.n_h + khp * s.xp / s.n_hp) * w.z();
+    J(2, 2) = -(kh * (s.n_h + w.z() * w.z() / s.n_h) + khp * (s.n_hp + w.z() * w.z() / s.n_hp));
+    return J;
+  }
+
+  template <typename S>
+  Vec3<S> d_dT_at(const Vec3<S>& w, const Speeds<S>& s) const {
+    if (!(value_of(s.vp) > 0.0)) return Vec3<S>(S(1), S(0), S(0));
+    const S dvp = S(1) / (S(air_density_kg_m3 * disc_area_m2) * s.vp);
+    return Vec3<S>(S(1), -S(k.k_vp_kg_m) * s.xp / s.n_vp * w.y() * dvp, -S(k.k_hp_kg_m) * s.xp / s.n_hp * w.z() * dvp);
   }
 };
 

@@ -49,7 +49,8 @@ class LookupRule {
 
 /// Ch. 5: no side force and no sideslip. R_d = R_v R_y(alpha) with R_v = [x_v y_v z_v], x_v = u/|u|,
 /// y_v = x_v x f / |x_v x f|; alpha solves F_bh(w(alpha), T(alpha)) = f . z_b(alpha) with
-/// T = f . x_b = |f| cos(phi - alpha) (eq. 5.1), bracketed in (0, phi), tolerance 1e-14 rad.
+/// T = f . x_b = |f| cos(phi - alpha) (eq. 5.1), bracketed in (0, phi); stops at a residual below
+/// 1e-13 (1 + |f|) N or a step below 1e-15 rad.
 class CoordinatedLookup final : public LookupRule {
  public:
   /// Below this speed [m/s] (or with u parallel to f) the velocity frame is undefined: fallback.
@@ -66,7 +67,7 @@ class CoordinatedLookup final : public LookupRule {
 /// of the body y axis projected on the horizontal plane. For each roll phi the
 /// body x and z equations give the pitch theta (Newton) and the thrust; phi then solves the body-y
 /// equation by a bracketed search (Illinois regula falsi) to 1e-12 rad. While tracking, a warm-started
-/// Newton step on the three equations replaces the search when it converges (residual < 1e-12 |f|).
+/// Newton step on the three equations replaces the search when it converges (residual < 1e-12 (1 + |f|) N).
 class BetaCoordinatedLookup final : public LookupRule {
  public:
   static constexpr double kPhiTolerance_rad = 1e-12;
@@ -76,6 +77,10 @@ class BetaCoordinatedLookup final : public LookupRule {
 
  private:
   bool line_search(const LookupRequest& request, const ForceModel& model, Eigen::Vector3d* z);
+  /// Residual of the three force equations at z = (phi, theta, T) for the yaw of beta, and its Jacobian.
+  static Eigen::Vector3d residual_and_jacobian(const Eigen::Vector3d& z, double sin_yaw, double cos_yaw,
+                                               const Eigen::Vector3d& force_I_N, const Eigen::Vector3d& velocity_I_mps,
+                                               const ForceModel& model, Eigen::Matrix3d* jacobian);
   double phi_guess_ = 0.0, theta_guess_ = 1.5707963267948966, T_guess_ = 0.0;
   bool has_guess_ = false;
 };
