@@ -76,7 +76,7 @@ BacksteppingController::BacksteppingController(ForceModel model, const Eigen::Ma
 
 BacksteppingController::BacksteppingController(const BacksteppingController& o)
     : model_(o.model_), J_(o.J_), rotor_(o.rotor_), gains_(o.gains_), lookup_(o.lookup_->clone()),
-      p11_(o.p11_), p12_(o.p12_), p22_(o.p22_) {}
+      moment_model_(o.moment_model_), p11_(o.p11_), p12_(o.p12_), p22_(o.p22_) {}
 
 namespace {
 
@@ -204,6 +204,9 @@ ControllerOutput BacksteppingController::compute(const TrajectorySample& ref, co
   out.w_dot_command_B_radps2 = w_dot;
   const Eigen::Vector3d H = J_ * k.w + rotor_.rotor_angular_momentum_B(in.thrust_N);
   out.moment_B_Nm = J_ * w_dot + k.w.cross(H);  // eq. 3.6 solved for M (cf. 4.46)
+  if (moment_model_) {
+    out.moment_B_Nm -= moment_model_->wrench(in.state.v_B_mps, k.w, model_.wake(in.thrust_N)).moment_B_Nm;
+  }
 
   // Thrust block.
   const double tau = in.thrust_N - L.T_d, tau_dot = in.thrust_rate_Nps - L.T_d_dot;

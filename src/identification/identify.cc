@@ -360,6 +360,10 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> theta;
   result.equation_error = equation_error(m, log, theta);
+  // Output error starts from the equation-error estimate, with the plate constants floored at a small
+  // positive value: a negative start (noisy accelerations, little excitation) makes the wake terms'
+  // forces push along the flow and can keep the solver from ever recovering.
+  for (int i = 0; i < 4; ++i) theta[static_cast<std::size_t>(i)] = std::max(theta[static_cast<std::size_t>(i)], 1e-3);
   result.parameters = result.equation_error;
   result.solver_report = "linear least squares (equation error)";
   result.converged = true;

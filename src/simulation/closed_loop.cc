@@ -89,12 +89,14 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     StepRecord rec;
     rec.t_s = t;
     rec.state = x.s;
+    rec.measured = x.s;
     rec.thrust_N = x.T;
     rec.thrust_rate_Nps = x.T1;
     rec.reference = reference;
     // Controller on the estimator's view of the state (sampled control), or inside the stages.
     if (!o.control_at_stages) {
       control::ControllerInput in{estimator.measure(x.s), x.T, x.T1};
+      rec.measured = in.state;
       held = controller.compute(rec.reference, in);
     }
     const bool stages = o.control_at_stages;

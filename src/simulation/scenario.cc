@@ -70,9 +70,14 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
                               yaml::suggest(type, {"helix", "hover_to_hover", "four_point_hover", "waypoints"}));
 }
 
-void read_gains(const yaml::Field& field, control::ControllerGains& g) {
+void read_gains(const yaml::Field& field, control::ControllerGains& g, bool& moment_feedforward) {
   const yaml::Map m(field, {"position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T",
-                            "k_zeta"});
+                            "k_zeta", "moment_feedforward"});
+  if (const auto f = m.optional("moment_feedforward")) {
+    const std::string v = yaml::name(*f);
+    if (v != "true" && v != "false") f->fail("expected true or false");
+    moment_feedforward = v == "true";
+  }
   const std::pair<const char*, double*> entries[] = {
       {"position_frequency_radps", &g.position_frequency_radps}, {"position_damping", &g.position_damping},
       {"k_psi", &g.k_psi}, {"c_psi", &g.c_psi}, {"k_eta", &g.k_eta}, {"k_T", &g.k_T}, {"c_T", &g.c_T},
@@ -100,7 +105,7 @@ void read_noise(const yaml::Field& field, EstimatorNoise& n) {
 
 void read_simulation(const yaml::Field& field, Scenario& s) {
   const yaml::Map m(field, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust",
-                            "max_moment_Nm", "transient_s", "divergence_position_m", "log_every"});
+                            "max_moment_Nm", "transient_s", "divergence_position_m", "log_every", "log_measured"});
   if (const auto f = m.optional("dt_s")) {
     s.options.dt_s = yaml::positive(*f);
     if (!(s.options.dt_s <= 0.05)) f->fail("must be <= 0.05 s");
@@ -117,6 +122,7 @@ void read_simulation(const yaml::Field& field, Scenario& s) {
   };
   s.options.control_at_stages = flag("control_at_stages", false);
   s.saturate_thrust = flag("saturate_thrust", false);
+  s.log_measured = flag("log_measured", false);
   if (const auto f = m.optional("max_moment_Nm")) {
     const Eigen::Vector3d limit = yaml::vector3(*f);
     if (!((limit.array() > 0.0).all())) f->fail("every limit must be > 0");
@@ -162,13 +168,13 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   }
   s.trajectory = read_trajectory(m.required("trajectory"));
   s.options.duration_s = s.trajectory->duration_s();
-  if (const auto g = m.optional("controller")) read_gains(*g, s.gains);
+  if (const auto g = m.optional("controller")) read_gains(*g, s.gains, s.moment_feedforward);
   if (const auto e = m.optional("estimator")) read_noise(*e, s.noise);
   if (const auto sim = m.optional("simulation")) {
     read_simulation(*sim, s);
     if (s.options.control_at_stages && s.noise.any()) {
       yaml::Map(*sim, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust", "max_moment_Nm",
-                       "transient_s", "divergence_position_m", "log_every"})
+                       "transient_s", "divergence_position_m", "log_every", "log_measured"})
           .required("control_at_stages")
           .fail("the controller then sees the true state: it cannot be combined with estimator noise");
     }
@@ -188,11 +194,11 @@ std::string log_header() {
 
 namespace {
 
-void write_row(std::ostream& os, const StepRecord& r) {
+void write_row(std::ostream& os, const StepRecord& r, bool measured) {
   char buffer[2048];
-  const auto& s = r.state;
+  const auto& s = measured ? r.measured : r.state;
   const Eigen::Quaterniond qd(r.control.lookup.R_d);
-  const Eigen::Vector3d e = s.p_I_m - r.reference.p_I[0];  // true position error
+  const Eigen::Vector3d e = r.state.p_I_m - r.reference.p_I[0];  // true position error
   std::snprintf(buffer, sizeof buffer,
                 // State and inputs at full precision: identification replays them (identification/).
                 "%.10g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,"
@@ -243,6 +249,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
                                   planform.mass->mass_kg};
   control::BacksteppingController controller(model, planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains,
                                              control::make_lookup_rule(sc.lookup));
+  if (sc.moment_feedforward) controller.set_moment_feedforward(aero);
   Estimator estimator(sc.noise);
 
   RunSummary sum;
@@ -279,7 +286,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
     previous_V = r.control.lyapunov;
     sum.infeasible_steps += !r.control.lookup.feasible;
     sum.fallback_steps += r.control.lookup.fallback;
-    if (log && (step++ % sc.log_every) == 0) write_row(*log, r);
+    if (log && (step++ % sc.log_every) == 0) write_row(*log, r, sc.log_measured);
   });
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.real_time_factor = static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, 1e-12);

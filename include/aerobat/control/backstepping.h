@@ -18,6 +18,7 @@
 
 #include "aerobat/control/lookup.h"
 #include "aerobat/control/trajectory.h"
+#include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/dynamics/state.h"
 
@@ -65,6 +66,12 @@ class BacksteppingController {
 
   ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input);
 
+  /// Optional: cancel an aerodynamic moment the simple model lacks by feeding forward `moment_model`'s
+  /// moment at the measured state (e.g. the finite-section model's). Off by default: the thesis's
+  /// controller assumes no aerodynamic moment. The Lyapunov statement then holds for the plant whose
+  /// moment this is, provided its forces are the simple model's.
+  void set_moment_feedforward(std::shared_ptr<const dynamics::AeroModel> moment_model) { moment_model_ = std::move(moment_model); }
+
   const ForceModel& model() const { return model_; }
   const ControllerGains& gains() const { return gains_; }
   const LookupRule& lookup_rule() const { return *lookup_; }
@@ -77,6 +84,7 @@ class BacksteppingController {
   dynamics::PropellerModel rotor_;
   ControllerGains gains_;
   std::unique_ptr<LookupRule> lookup_;
+  std::shared_ptr<const dynamics::AeroModel> moment_model_;
   double p11_ = 0, p12_ = 0, p22_ = 0;  ///< per-axis P of A^T P + P A = -I (eq. 4.12)
 };
 

@@ -45,6 +45,7 @@ struct ClosedLoopOptions {
 struct StepRecord {
   double t_s = 0.0;
   dynamics::RigidBodyState state;
+  dynamics::RigidBodyState measured;  ///< what the estimator gave the controller (= state without noise)
   double thrust_N = 0.0, thrust_rate_Nps = 0.0;
   control::TrajectorySample reference;
   control::ControllerOutput control;

@@ -25,11 +25,14 @@ struct Scenario {
   std::string lookup = "beta_coordinated";
   std::shared_ptr<const control::Trajectory> trajectory;
   control::ControllerGains gains;
+  /// Feed the plant's own aerodynamic moment forward (a controller that knows it; the thesis's does not).
+  bool moment_feedforward = false;
   EstimatorNoise noise;
   ClosedLoopOptions options;
   bool saturate_thrust = false;
   std::optional<Eigen::Vector3d> max_moment_B_Nm;
   double transient_s = 5.0;  ///< errors are also summarised after this time
+  bool log_measured = false;  ///< log the estimator's (noisy) state instead of the true one: a sensor log
   int log_every = 1;         ///< write every n-th step to the log (e.g. 10: a 100 Hz log of a 1 kHz run)
 };
 
