@@ -222,3 +222,26 @@ TEST(ScenarioFile, BadFilesAreRejectedNamingLineFieldAndValue) {
 
 }  // namespace
 }  // namespace aerobat::control
+
+namespace aerobat::control {
+namespace {
+
+// What the simple model's assumptions cost on the reconstructed Nexus (docs/control.md): without the
+// w x p term and with the plant's moment fed forward the controller flies the finite-section plant;
+// without the feedforward it does not.
+TEST(ClosedLoop, FiniteSectionPlantWithoutTheRateTermIsFlownOnlyWithItsMomentFedForward) {
+  const std::string base = "scenario: fs\nplanform: " + testing::source_path("planforms/nexus.yaml") +
+                           "\nplant: finite_section_no_omega\nlookup: coordinated\n"
+                           "trajectory: {type: helix, centre_m: [0, 0, -10], radius_m: 5.0, rate_radps: 0.8, "
+                           "climb_mps: 0.3, duration_s: 10}\n"
+                           "simulation: {dt_s: 0.005, initial_offset_m: [0.3, -0.4, 0.2]}\n";
+  const simulation::RunSummary with =
+      simulation::run_scenario(simulation::parse_scenario(base + "controller: {moment_feedforward: true}\n", "fs.yaml"), nullptr);
+  EXPECT_FALSE(with.result.diverged) << with.result.reason;
+  EXPECT_LT(with.rms_position_error_after_transient_m, 0.02);
+  const simulation::RunSummary without = simulation::run_scenario(simulation::parse_scenario(base, "fs.yaml"), nullptr);
+  EXPECT_TRUE(without.result.diverged);
+}
+
+}  // namespace
+}  // namespace aerobat::control

@@ -139,3 +139,22 @@ TEST(FlightLogFile, NaNRowsCanBeDroppedOnRequestAndAreCounted) {
 
 }  // namespace
 }  // namespace aerobat::identification
+
+namespace aerobat::identification {
+namespace {
+
+TEST(Identification, RotationFromTheLogRecoversTheConstantsToTheInterpolationError) {
+  // Attitude and rates are interpolated inside each 5 ms step (slerp / linear): not exact, but close.
+  // The vertical plate is barely excited in coordinated flight (no sideslip), so the interpolation
+  // error shows most in k_v (measured 3.4e-3; the horizontal plate's constants within 1e-4).
+  constexpr double kRelative = 1e-2;
+  IdentifyOptions o;
+  o.rotation_from_log = true;
+  const IdentificationResult r = identify(clean_log(), nexus(), o);
+  ASSERT_TRUE(r.converged) << r.solver_report;
+  const std::array<double, 4> expected = {truth().k_h_kg_m, truth().k_hp_kg_m, truth().k_v_kg_m, truth().k_vp_kg_m};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(values(r)[i], expected[i], kRelative * expected[i]) << r.parameters[i].name;
+}
+
+}  // namespace
+}  // namespace aerobat::identification

@@ -38,6 +38,23 @@ void rotate(const T* q, const T* v, T* out) {
   out[2] = v[2] + w * tz + (x * ty - y * tx);
 }
 
+/// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14) with the optional terms.
+template <typename T>
+void body_force(const Model& m, const T* v, const T* theta, double thrust, T* F) {
+  using std::sqrt;
+  const T vp = T(m.wake(thrust)), eps(1e-30);
+  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
+  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
+  F[0] = T(thrust);
+  F[1] = -(theta[2] * n_v + theta[3] * n_vp) * v[1];
+  F[2] = -(theta[0] * n_h + theta[1] * n_hp) * v[2];
+  int k = 4;
+  if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
+  if (m.damping) {
+    for (int i = 0; i < 3; ++i) F[i] -= theta[k + i] * v[i];
+  }
+}
+
 /// The simple model on the rigid body (eqs. 2.7-2.14, 3.3-3.6), state x = (p, q, v, w): 13 entries.
 template <typename T>
 void derivative(const Model& m, const T* x, const T* theta, double thrust, const Eigen::Vector3d& moment, T* dx) {
@@ -52,15 +69,8 @@ void derivative(const Model& m, const T* x, const T* theta, double thrust, const
   dx[4] = T(0.5) * (x[3] * w[0] + x[5] * w[2] - x[6] * w[1]);
   dx[5] = T(0.5) * (x[3] * w[1] + x[6] * w[0] - x[4] * w[2]);
   dx[6] = T(0.5) * (x[3] * w[2] + x[4] * w[1] - x[5] * w[0]);
-  const T vp = T(m.wake(thrust)), eps(1e-30);
-  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
-  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
-  T F[3] = {T(thrust), -(theta[2] * n_v + theta[3] * n_vp) * v[1], -(theta[0] * n_h + theta[1] * n_hp) * v[2]};
-  int k = 4;
-  if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
-  if (m.damping) {
-    for (int i = 0; i < 3; ++i) F[i] -= theta[k + i] * v[i];
-  }
+  T F[3];
+  body_force(m, v, theta, thrust, F);
   const T q_conj[4] = {q[0], -q[1], -q[2], -q[3]};
   const T g_I[3] = {T(0), T(0), T(kGravity)};
   T g_B[3];
@@ -77,21 +87,26 @@ void derivative(const Model& m, const T* x, const T* theta, double thrust, const
   }
 }
 
-/// One step of the simulator's own scheme: RK4, thrust from its (T, T', T'') polynomial at the stages
-/// that RK4 sees (or linear between samples), moment held, quaternion renormalised.
-template <typename T>
-void rk4_step(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
-  double thrust[3];
+/// The thrust at RK4's stages 2, 3 and 4 of the step from sample i: from the logged polynomial
+/// (T, T', T'') as the simulator's RK4 sees it, or linear between samples without one.
+void stage_thrusts(const FlightLog& log, std::size_t i, double h, double* thrust) {
   if (log.has_thrust_polynomial) {
     const double T0 = log.thrust_N[i], T1 = log.thrust_rate_Nps[i], T2 = log.thrust_ddot_Nps2[i];
     thrust[0] = T0 + 0.5 * h * T1;                     // stage 2
     thrust[1] = T0 + 0.5 * h * T1 + 0.25 * h * h * T2;  // stage 3
     thrust[2] = T0 + h * T1 + 0.5 * h * h * T2;        // stage 4
   } else {
-    const double T0 = log.thrust_N[i], Tn = log.thrust_N[i + 1];
-    thrust[0] = thrust[1] = 0.5 * (T0 + Tn);
-    thrust[2] = Tn;
+    thrust[0] = thrust[1] = 0.5 * (log.thrust_N[i] + log.thrust_N[i + 1]);
+    thrust[2] = log.thrust_N[i + 1];
   }
+}
+
+/// One step of the simulator's own scheme: RK4, thrust from its (T, T', T'') polynomial at the stages
+/// that RK4 sees (or linear between samples), moment held, quaternion renormalised.
+template <typename T>
+void rk4_step(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
+  double thrust[3];
+  stage_thrusts(log, i, h, thrust);
   const Eigen::Vector3d& M = log.moment_B_Nm[i];
   T k1[13], k2[13], k3[13], k4[13], s[13];
   derivative(m, x, theta, log.thrust_N[i], M, k1);
@@ -173,23 +188,6 @@ struct ShootingInterval {
   }
 };
 
-/// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14) with the optional terms.
-template <typename T>
-void body_force(const Model& m, const T* v, const T* theta, double thrust, T* F) {
-  using std::sqrt;
-  const T vp = T(m.wake(thrust)), eps(1e-30);
-  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
-  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
-  F[0] = T(thrust);
-  F[1] = -(theta[2] * n_v + theta[3] * n_vp) * v[1];
-  F[2] = -(theta[0] * n_h + theta[1] * n_hp) * v[2];
-  int k = 4;
-  if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
-  if (m.damping) {
-    for (int i = 0; i < 3; ++i) F[i] -= theta[k + i] * v[i];
-  }
-}
-
 /// Attitude and rate from the log at sample i plus a fraction s of the step (slerp / linear).
 struct Rotation {
   Eigen::Quaterniond q;
@@ -219,15 +217,7 @@ void translational_derivative(const Model& m, const T* x, const T* theta, double
 template <typename T>
 void translational_rk4(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
   double thrust[3];
-  if (log.has_thrust_polynomial) {
-    const double T0 = log.thrust_N[i], T1 = log.thrust_rate_Nps[i], T2 = log.thrust_ddot_Nps2[i];
-    thrust[0] = T0 + 0.5 * h * T1;
-    thrust[1] = T0 + 0.5 * h * T1 + 0.25 * h * h * T2;
-    thrust[2] = T0 + h * T1 + 0.5 * h * h * T2;
-  } else {
-    thrust[0] = thrust[1] = 0.5 * (log.thrust_N[i] + log.thrust_N[i + 1]);
-    thrust[2] = log.thrust_N[i + 1];
-  }
+  stage_thrusts(log, i, h, thrust);
   const Rotation r0 = logged_rotation(log, i, 0.0), rh = logged_rotation(log, i, 0.5);
   T k1[6], k2[6], k3[6], k4[6], s[6];
   translational_derivative(m, x, theta, log.thrust_N[i], r0, k1);
