@@ -13,17 +13,18 @@ using J1 = ceres::Jet<double, 1>;  // first-order time derivative
 constexpr double kGravity = dynamics::kStandardGravity_mps2;
 
 /// A matrix or vector with its time derivative as a first-order Jet.
+J1 with_rate(double x, double x_dot) {
+  J1 out(x, 0);
+  out.v[0] = x_dot;
+  return out;
+}
+
 template <int R, int C>
 Eigen::Matrix<J1, R, C> with_rate(const Eigen::Matrix<double, R, C>& x, const Eigen::Matrix<double, R, C>& x_dot) {
   Eigen::Matrix<J1, R, C> out;
   for (int i = 0; i < R; ++i) {
-    for (int j = 0; j < C; ++j) out(i, j) = J1(x(i, j), 0) , out(i, j).v[0] = x_dot(i, j);
+    for (int j = 0; j < C; ++j) out(i, j) = with_rate(x(i, j), x_dot(i, j));
   }
-  return out;
-}
-J1 with_rate(double x, double x_dot) {
-  J1 out(x, 0);
-  out.v[0] = x_dot;
   return out;
 }
 
