@@ -288,11 +288,8 @@ TEST(VehicleInputs, PlanformsWithoutMassPropertiesOrPropellerAreRejected) {
 TEST(CoefficientsFile, RoundTripsTheConstantsTheModelsUse) {
   constexpr double kTolerance = 1e-11;  // the writer keeps 12 significant digits
   const aero::AerodynamicConstants& c = nexus_constants();
-  std::vector<aero::PlateCoefficients> plates;  // rebuild the file content from the constants' source fit
+  const std::vector<aero::PlateCoefficients> plates = aero::fit_planform(nexus());  // the constants' source fit
   const std::string text = [&] {
-    aero::PlanformSweepRequest request;
-    for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(deg(d));
-    for (const auto& s : aero::sweep_planform(nexus(), request)) plates.push_back(aero::fit_plate(nexus(), *s.plate, s.solutions));
     io::FitProvenance provenance;
     provenance.solver = "newton";
     provenance.stations = 80;

@@ -22,7 +22,7 @@ AerodynamicConstants collect_constants(const geometry::Planform& planform, const
   return out;
 }
 
-AerodynamicConstants compute_constants(const geometry::Planform& planform) {
+std::vector<PlateCoefficients> fit_planform(const geometry::Planform& planform) {
   PlanformSweepRequest request;
   request.section_law = planform.solver.section_law;
   request.stations = planform.solver.stations;
@@ -30,7 +30,11 @@ AerodynamicConstants compute_constants(const geometry::Planform& planform) {
   for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * 3.14159265358979323846 / 180.0);
   std::vector<PlateCoefficients> plates;
   for (const PlateSweep& s : sweep_planform(planform, request)) plates.push_back(fit_plate(planform, *s.plate, s.solutions));
-  return collect_constants(planform, plates);
+  return plates;
+}
+
+AerodynamicConstants compute_constants(const geometry::Planform& planform) {
+  return collect_constants(planform, fit_planform(planform));
 }
 
 }  // namespace aerobat::aero

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "aerobat/aero/sweep.h"
+#include "aerobat/aero/coefficients.h"
 #include "aerobat/error.h"
 #include "aerobat/identification/identify.h"
 #include "aerobat/io/coefficients.h"
@@ -88,13 +88,7 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   if (!r.converged) s << "WARNING: the solver did not report convergence; the estimates are not trustworthy\n";
 
   // The coefficients file: the planform's lifting-line strips, with the identified simple model.
-  aero::PlanformSweepRequest request;
-  request.section_law = planform.solver.section_law;
-  request.stations = planform.solver.stations;
-  request.regularised_terms = planform.solver.regularised_terms;
-  for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * 3.14159265358979323846 / 180.0);
-  std::vector<aero::PlateCoefficients> plates;
-  for (const auto& sweep : aero::sweep_planform(planform, request)) plates.push_back(aero::fit_plate(planform, *sweep.plate, sweep.solutions));
+  const std::vector<aero::PlateCoefficients> plates = aero::fit_planform(planform);
   aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value, r.parameters[3].value};
   io::FitProvenance provenance;
   provenance.solver = std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
