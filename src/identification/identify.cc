@@ -101,22 +101,30 @@ void stage_thrusts(const FlightLog& log, std::size_t i, double h, double* thrust
   }
 }
 
+/// One classical RK4 step of size h on an N-dimensional state, f(stage, state, derivative) with
+/// stage 0..3 (start, two midpoints, end), so callers pick each stage's inputs.
+template <int N, typename T, typename F>
+void rk4(T* x, double h, const F& f) {
+  T k[4][N], s[N];
+  f(0, x, k[0]);
+  for (int j = 0; j < N; ++j) s[j] = x[j] + T(0.5 * h) * k[0][j];
+  f(1, s, k[1]);
+  for (int j = 0; j < N; ++j) s[j] = x[j] + T(0.5 * h) * k[1][j];
+  f(2, s, k[2]);
+  for (int j = 0; j < N; ++j) s[j] = x[j] + T(h) * k[2][j];
+  f(3, s, k[3]);
+  for (int j = 0; j < N; ++j) x[j] += T(h / 6.0) * (k[0][j] + T(2) * (k[1][j] + k[2][j]) + k[3][j]);
+}
+
 /// One step of the simulator's own scheme: RK4, thrust from its (T, T', T'') polynomial at the stages
 /// that RK4 sees (or linear between samples), moment held, quaternion renormalised.
 template <typename T>
 void rk4_step(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
   double thrust[3];
   stage_thrusts(log, i, h, thrust);
+  const double stage_thrust[4] = {log.thrust_N[i], thrust[0], thrust[1], thrust[2]};
   const Eigen::Vector3d& M = log.moment_B_Nm[i];
-  T k1[13], k2[13], k3[13], k4[13], s[13];
-  derivative(m, x, theta, log.thrust_N[i], M, k1);
-  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(0.5 * h) * k1[j];
-  derivative(m, s, theta, thrust[0], M, k2);
-  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(0.5 * h) * k2[j];
-  derivative(m, s, theta, thrust[1], M, k3);
-  for (int j = 0; j < 13; ++j) s[j] = x[j] + T(h) * k3[j];
-  derivative(m, s, theta, thrust[2], M, k4);
-  for (int j = 0; j < 13; ++j) x[j] += T(h / 6.0) * (k1[j] + T(2) * (k2[j] + k3[j]) + k4[j]);
+  rk4<13>(x, h, [&](int stage, const T* state, T* d) { derivative(m, state, theta, stage_thrust[stage], M, d); });
   using std::sqrt;
   const T n = sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]);
   for (int j = 3; j < 7; ++j) x[j] /= n;
@@ -218,16 +226,12 @@ template <typename T>
 void translational_rk4(const Model& m, T* x, const T* theta, const FlightLog& log, std::size_t i, double h) {
   double thrust[3];
   stage_thrusts(log, i, h, thrust);
-  const Rotation r0 = logged_rotation(log, i, 0.0), rh = logged_rotation(log, i, 0.5);
-  T k1[6], k2[6], k3[6], k4[6], s[6];
-  translational_derivative(m, x, theta, log.thrust_N[i], r0, k1);
-  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(0.5 * h) * k1[j];
-  translational_derivative(m, s, theta, thrust[0], rh, k2);
-  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(0.5 * h) * k2[j];
-  translational_derivative(m, s, theta, thrust[1], rh, k3);
-  for (int j = 0; j < 6; ++j) s[j] = x[j] + T(h) * k3[j];
-  translational_derivative(m, s, theta, thrust[2], logged_rotation(log, i + 1, 0.0), k4);
-  for (int j = 0; j < 6; ++j) x[j] += T(h / 6.0) * (k1[j] + T(2) * (k2[j] + k3[j]) + k4[j]);
+  const double stage_thrust[4] = {log.thrust_N[i], thrust[0], thrust[1], thrust[2]};
+  const Rotation rotation[4] = {logged_rotation(log, i, 0.0), logged_rotation(log, i, 0.5), logged_rotation(log, i, 0.5),
+                                logged_rotation(log, i + 1, 0.0)};
+  rk4<6>(x, h, [&](int stage, const T* state, T* d) {
+    translational_derivative(m, state, theta, stage_thrust[stage], rotation[stage], d);
+  });
 }
 
 /// The translational shooting interval: 6 residuals per sample (position, body velocity) and 6 of
