@@ -9,6 +9,8 @@ packages=(
   libnlopt-dev libnlopt-cxx-dev libsuitesparse-dev
   libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  gnuplot-nox  # the report's figures (aerobat report)
+  chromium     # headless browser test of the flight replay (aerobat view)
 )
 
 missing=()
