@@ -20,14 +20,33 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
-fi
-
-echo "install-deps: installing ${missing[*]}"
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+else
+  echo "install-deps: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# npm packages of the flight replay (aerobat view, docs/viewer.md), pinned by tools/viewer/package-lock.json:
+# three.js, inlined into every page, and playwright-core, which drives Chromium in the replay's test.
+# `npm ci` runs only when node_modules was not installed from the current lock file.
+viewer_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/viewer" && pwd)"
+if ! command -v npm >/dev/null 2>&1; then
+  echo "install-deps: installing nodejs npm (for tools/viewer)"
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+lock_sum="$(sha256sum "$viewer_dir/package-lock.json" | cut -d' ' -f1)"
+stamp="$viewer_dir/node_modules/.aerobat-lock-sha256"
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$lock_sum" ]; then
+  echo "install-deps: tools/viewer/node_modules is current"
+else
+  echo "install-deps: npm ci in tools/viewer"
+  (cd "$viewer_dir" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > "$stamp"
+fi

@@ -54,6 +54,12 @@ struct SimulateArgs {
   bool no_log = false;
 };
 
+struct ViewArgs {
+  std::string log, planform, output;
+  double max_frame_rate_hz = 100.0;
+  std::string title;
+};
+
 struct IdentifyArgs {
   std::string log, planform, output, summary;
   bool thrust_gain = false, damping = false, equation_error_only = false, dense = false, drop_nan = false;
@@ -76,5 +82,7 @@ int run_sweep(const SweepArgs& args, std::ostream& out, std::ostream& err);
 int run_trim(const TrimArgs& args, std::ostream& out, std::ostream& err);
 int run_forces(const ForcesArgs& args, std::ostream& out, std::ostream& err);
 int run_fit(const FitArgs& args, std::ostream& out, std::ostream& err);
+void add_view_command(CLI::App& app, ViewArgs& args);
+int run_view(const ViewArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace aerobat::cli
