@@ -29,6 +29,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   add_simulate_command(app, simulate);
   IdentifyArgs identify;
   add_identify_command(app, identify);
+  ReportArgs report;
+  add_report_command(app, report);
+  CompareArgs compare;
+  add_compare_command(app, compare);
+  MonteCarloArgs montecarlo;
+  add_montecarlo_command(app, montecarlo);
+  MergeArgs merge;
+  add_merge_command(app, merge);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
   try {
@@ -57,6 +65,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (app.got_subcommand("view")) return run_view(view, out, err);
     if (app.got_subcommand("simulate")) return run_simulate(simulate, out, err);
     if (app.got_subcommand("identify")) return run_identify(identify, out, err);
+    if (app.got_subcommand("report")) return run_report(report, out, err);
+    if (app.got_subcommand("compare")) return run_compare(compare, out, err);
+    if (app.got_subcommand("montecarlo")) return run_montecarlo(montecarlo, out, err);
+    if (app.got_subcommand("montecarlo-merge")) return run_merge(merge, out, err);
   } catch (const InputError& e) {
     err << "aerobat: error: " << e.what() << "\n";
     return 1;

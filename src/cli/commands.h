@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <iosfwd>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace aerobat::cli {
 
@@ -60,6 +62,16 @@ struct ViewArgs {
   std::string title;
 };
 
+/// Options of `aerobat report` (docs/report.md).
+struct ReportArgs {
+  std::string planform, coefficients, forces;
+  std::string compare, montecarlo;  ///< closed-loop inputs ("" = section left out)
+  std::string planforms_dir;        ///< known-answer planforms ("" = the planform's directory)
+  double alpha_step_deg = 1.0;
+  int stations = 0;                 ///< 0 = the planform's
+  std::string name, output;         ///< "" = the planform file's stem, reports/<name>
+};
+
 struct IdentifyArgs {
   std::string log, planform, output, summary;
   bool thrust_gain = false, damping = false, equation_error_only = false, dense = false, drop_nan = false;
@@ -70,6 +82,49 @@ struct IdentifyArgs {
   int threads = 1;
 };
 
+/// Estimator noise for the "noise" option of compare and for Monte Carlo (standard deviations).
+struct NoiseArgs {
+  double position_m = 0.01, velocity_mps = 0.05, attitude_deg = 0.5, rate_radps = 0.02;
+};
+
+struct CompareArgs {
+  std::vector<std::string> scenarios, lookups, plants{"simple", "finite_section", "finite_section_no_omega",
+                                                       "finite_section_no_wake"};
+  std::vector<std::string> options{"nominal", "saturation", "noise"};
+  double max_moment_Nm = 0.1;
+  NoiseArgs noise;
+  double duration_s = 0.0;  ///< 0: each scenario's own
+  int log_every = 10;
+  bool no_logs = false;
+  unsigned threads = 0;
+  std::string output;
+};
+
+struct MonteCarloArgs {
+  std::string scenario, output, summary, shard = "1/1", plant, lookup;
+  std::size_t runs = 100;
+  std::uint64_t seed = 1;
+  double position_error_m = 0.5, velocity_error_mps = 0.5, attitude_error_deg = 20.0;
+  double k_error_percent = 10.0, mass_error_percent = 5.0, inertia_error_percent = 10.0;
+  NoiseArgs noise;
+  bool no_noise = false;
+  double success_error_m = 0.5, duration_s = 0.0;
+  unsigned threads = 0;
+};
+
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string output, summary;
+};
+
+void add_compare_command(CLI::App& app, CompareArgs& args);
+int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err);
+void add_montecarlo_command(CLI::App& app, MonteCarloArgs& args);
+int run_montecarlo(const MonteCarloArgs& args, std::ostream& out, std::ostream& err);
+void add_merge_command(CLI::App& app, MergeArgs& args);
+int run_merge(const MergeArgs& args, std::ostream& out, std::ostream& err);
+void add_report_command(CLI::App& app, ReportArgs& args);
+int run_report(const ReportArgs& args, std::ostream& out, std::ostream& err);
 void add_identify_command(CLI::App& app, IdentifyArgs& args);
 int run_identify(const IdentifyArgs& args, std::ostream& out, std::ostream& err);
 void add_simulate_command(CLI::App& app, SimulateArgs& args);

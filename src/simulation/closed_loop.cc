@@ -1,6 +1,7 @@
 #include "aerobat/simulation/closed_loop.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "aerobat/control/lie.h"
 #include "aerobat/error.h"
@@ -64,6 +65,13 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
   }
   x.s = probe.state;
   x.s.p_I_m += o.initial_position_offset_m;
+  const Eigen::Vector3d v_I_mps = x.s.q_IB * x.s.v_B_mps + o.initial_velocity_offset_I_mps;
+  const double tilt_rad = o.initial_attitude_offset_B_rad.norm();
+  if (tilt_rad > 0.0) {
+    x.s.q_IB = (x.s.q_IB * Eigen::Quaterniond(Eigen::AngleAxisd(tilt_rad, o.initial_attitude_offset_B_rad / tilt_rad)))
+                   .normalized();
+  }
+  x.s.v_B_mps = x.s.q_IB.conjugate() * v_I_mps;
   x.T = probe.thrust_N;
   x.T1 = probe.thrust_rate_Nps;
 
@@ -120,17 +128,29 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     } catch (const InputError& e) {  // a non-finite state: the loop has blown up
       result.diverged = true;
       result.diverged_at_s = t;
-      result.reason = std::string("the state left the valid set (an unbounded rate or attitude): ") + e.what();
+      // A stage state went non-finite or off the unit sphere: the rates had run away within the step.
+      result.reason = std::string("attitude blow-up: a Runge-Kutta stage left the valid set (") + e.what() + ")";
       break;
     }
     if (on_step) on_step(rec);
     ++result.steps;
     reference = trajectory.sample(static_cast<double>(n + 1) * o.dt_s);  // at t + h (to rounding of t + h)
     const double error = (x.s.p_I_m - reference.p_I[0]).norm();
-    if (!(error <= o.divergence_position_m) || !x.s.valid() || !std::isfinite(x.T)) {
+    const double rate_radps = x.s.w_B_radps.norm();
+    if (!(error <= o.divergence_position_m) || !(rate_radps <= o.divergence_rate_radps) || !x.s.valid() ||
+        !std::isfinite(x.T)) {
       result.diverged = true;
       result.diverged_at_s = t + h;
-      result.reason = std::isfinite(error) ? "position error " + std::to_string(error) + " m" : "non-finite state";
+      char reason[160];
+      if (!x.s.valid() || !std::isfinite(x.T) || !std::isfinite(error) || !std::isfinite(rate_radps)) {
+        std::snprintf(reason, sizeof reason, "non-finite state");
+      } else if (!(error <= o.divergence_position_m)) {
+        std::snprintf(reason, sizeof reason, "position error %.4g m > %.4g m", error, o.divergence_position_m);
+      } else {
+        std::snprintf(reason, sizeof reason, "attitude blow-up: body rate %.4g rad/s > %.4g rad/s", rate_radps,
+                      o.divergence_rate_radps);
+      }
+      result.reason = reason;
       break;
     }
   }

@@ -103,15 +103,23 @@ void read_noise(const yaml::Field& field, EstimatorNoise& n) {
   if (const auto s = m.optional("seed")) n.seed = static_cast<unsigned>(yaml::integer(*s, 0, 2147483647));
 }
 
+const std::vector<std::string> kSimulationKeys = {
+    "dt_s", "duration_s", "initial_offset_m", "initial_velocity_mps", "initial_attitude_deg", "control_at_stages",
+    "saturate_thrust", "max_moment_Nm", "transient_s", "divergence_position_m", "divergence_rate_radps", "log_every",
+    "log_measured"};
+
 void read_simulation(const yaml::Field& field, Scenario& s) {
-  const yaml::Map m(field, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust",
-                            "max_moment_Nm", "transient_s", "divergence_position_m", "log_every", "log_measured"});
+  const yaml::Map m(field, kSimulationKeys);
   if (const auto f = m.optional("dt_s")) {
     s.options.dt_s = yaml::positive(*f);
     if (!(s.options.dt_s <= 0.05)) f->fail("must be <= 0.05 s");
   }
   if (const auto f = m.optional("duration_s")) s.options.duration_s = yaml::positive(*f);
   if (const auto f = m.optional("initial_offset_m")) s.options.initial_position_offset_m = yaml::vector3(*f);
+  if (const auto f = m.optional("initial_velocity_mps")) s.options.initial_velocity_offset_I_mps = yaml::vector3(*f);
+  if (const auto f = m.optional("initial_attitude_deg")) {
+    s.options.initial_attitude_offset_B_rad = yaml::vector3(*f) * kDegToRad;
+  }
   auto flag = [&](const char* key, bool fallback) {
     const auto f = m.optional(key);
     if (!f) return fallback;
@@ -130,6 +138,7 @@ void read_simulation(const yaml::Field& field, Scenario& s) {
   }
   if (const auto f = m.optional("transient_s")) s.transient_s = yaml::finite(*f);
   if (const auto f = m.optional("divergence_position_m")) s.options.divergence_position_m = yaml::positive(*f);
+  if (const auto f = m.optional("divergence_rate_radps")) s.options.divergence_rate_radps = yaml::positive(*f);
   if (const auto f = m.optional("log_every")) s.log_every = yaml::integer(*f, 1, 1000000);
 }
 
@@ -173,8 +182,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   if (const auto sim = m.optional("simulation")) {
     read_simulation(*sim, s);
     if (s.options.control_at_stages && s.noise.any()) {
-      yaml::Map(*sim, {"dt_s", "duration_s", "initial_offset_m", "control_at_stages", "saturate_thrust", "max_moment_Nm",
-                       "transient_s", "divergence_position_m", "log_every", "log_measured"})
+      yaml::Map(*sim, kSimulationKeys)
           .required("control_at_stages")
           .fail("the controller then sees the true state: it cannot be combined with estimator noise");
     }
@@ -219,34 +227,59 @@ void write_row(std::ostream& os, const StepRecord& r, bool measured) {
 
 }  // namespace
 
-RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
-  const geometry::Planform planform = geometry::load_planform(sc.planform_path);
+ScenarioModels load_models(const Scenario& sc) {
+  ScenarioModels models{geometry::load_planform(sc.planform_path), {}};
+  const geometry::Planform& planform = models.planform;
   if (!planform.mass || !planform.propeller) {
     throw InputError(sc.planform_path, 0, planform.mass ? "propeller" : "mass_properties",
                      "the closed loop needs the planform's mass_properties and propeller sections");
   }
-  aero::AerodynamicConstants constants;
   if (sc.coefficients_path.empty()) {
-    constants = aero::compute_constants(planform);
+    models.constants = aero::compute_constants(planform);
   } else {
-    constants = io::load_coefficients(sc.coefficients_path);
-    io::check_coefficients_match(constants, planform, sc.coefficients_path);
+    models.constants = io::load_coefficients(sc.coefficients_path);
+    io::check_coefficients_match(models.constants, planform, sc.coefficients_path);
+  }
+  return models;
+}
+
+RunSummary run_scenario(const Scenario& sc, std::ostream* log) { return run_scenario(sc, load_models(sc), {}, log); }
+
+RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const PlantPerturbation& perturbation,
+                        std::ostream* log) {
+  const geometry::Planform& planform = models.planform;
+  const aero::AerodynamicConstants& constants = models.constants;
+  // The plant: the nominal aircraft with its parameters perturbed; the controller keeps the nominal ones.
+  geometry::Planform plant_planform = planform;
+  plant_planform.mass->mass_kg *= perturbation.mass_scale;
+  plant_planform.mass->inertia_B_kg_m2 *= perturbation.inertia_scale;
+  aero::AerodynamicConstants plant_constants = constants;
+  plant_constants.simple.k_h_kg_m *= perturbation.k_h_scale;
+  plant_constants.simple.k_hp_kg_m *= perturbation.k_hp_scale;
+  plant_constants.simple.k_v_kg_m *= perturbation.k_v_scale;
+  plant_constants.simple.k_vp_kg_m *= perturbation.k_vp_scale;
+  for (aero::Strip& strip : plant_constants.strips) {
+    const double scale =
+        strip.plate == geometry::PlateKind::kHorizontal ? perturbation.k_h_scale : perturbation.k_v_scale;
+    strip.k_cl *= scale;
+    strip.k_F *= scale;
   }
   dynamics::VehicleOptions vehicle_options;
   vehicle_options.saturate_thrust = sc.saturate_thrust;
   vehicle_options.max_moment_B_Nm = sc.max_moment_B_Nm;
   std::shared_ptr<const dynamics::AeroModel> aero;
   if (sc.plant == PlantKind::kSimple) {
-    aero = std::make_shared<dynamics::SimpleModel>(constants.simple);
+    aero = std::make_shared<dynamics::SimpleModel>(plant_constants.simple);
   } else {
     dynamics::FiniteSectionOptions fs;
     fs.angular_velocity_term = sc.plant != PlantKind::kFiniteSectionNoOmega;
     fs.wake_term = sc.plant != PlantKind::kFiniteSectionNoWake;
-    aero = std::make_shared<dynamics::FiniteSectionModel>(constants, planform.mass->cg_B_m, fs);
+    aero = std::make_shared<dynamics::FiniteSectionModel>(plant_constants, plant_planform.mass->cg_B_m, fs);
   }
-  const dynamics::Vehicle plant(planform, aero, vehicle_options);
+  const dynamics::Vehicle plant(plant_planform, aero, vehicle_options);
   const control::ForceModel model{constants.simple, planform.air_density_kg_m3, planform.propeller->disc_area_m2(),
                                   planform.mass->mass_kg};
+  const double max_thrust_N = planform.propeller->max_thrust_N, dt_s = sc.options.dt_s;
   control::BacksteppingController controller(model, planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains,
                                              control::make_lookup_rule(sc.lookup));
   if (sc.moment_feedforward) controller.set_moment_feedforward(aero);
@@ -280,8 +313,14 @@ RunSummary run_scenario(const Scenario& sc, std::ostream* log) {
     if (r.reference.p_I[1].norm() < 1e-6) {
       sum.peak_angular_acceleration_in_hover_radps2 = std::max(sum.peak_angular_acceleration_in_hover_radps2, wdot);
     }
+    sum.peak_angular_rate_radps = std::max(sum.peak_angular_rate_radps, r.state.w_B_radps.norm());
     sum.peak_moment_Nm = std::max(sum.peak_moment_Nm, r.control.moment_B_Nm.norm());
     sum.peak_thrust_N = std::max(sum.peak_thrust_N, r.thrust_N);
+    if (r.thrust_N < 0.0 || r.thrust_N > max_thrust_N) sum.thrust_saturated_s += dt_s;
+    if (sc.max_moment_B_Nm && (r.control.moment_B_Nm.array().abs() > sc.max_moment_B_Nm->array()).any()) {
+      sum.moment_saturated_s += dt_s;
+    }
+    if (!r.control.lookup.feasible) sum.infeasible_lookup_s += dt_s;
     if (r.control.lyapunov > previous_V * (1.0 + 1e-9) + 1e-300) ++sum.lyapunov_increases;
     previous_V = r.control.lyapunov;
     sum.infeasible_steps += !r.control.lookup.feasible;

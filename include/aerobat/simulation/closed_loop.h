@@ -38,7 +38,13 @@ struct ClosedLoopOptions {
   /// control, as on the aircraft) and feed it the estimator's state.
   bool control_at_stages = false;
   double divergence_position_m = 50.0;  ///< position error beyond which the run counts as diverged
+  /// Body rate beyond which the attitude counts as blown up (diverged) [rad/s]; about 32 rev/s.
+  double divergence_rate_radps = 200.0;
+  /// Initial errors: added to the reference position (in I), to the reference velocity (in I), and
+  /// applied to the reference attitude as R = R_d exp([offset]x) (a rotation vector in B).
   Eigen::Vector3d initial_position_offset_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d initial_velocity_offset_I_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d initial_attitude_offset_B_rad = Eigen::Vector3d::Zero();
 };
 
 /// One step's record, at its start time.

@@ -8,7 +8,9 @@
 #include <optional>
 #include <string>
 
+#include "aerobat/aero/coefficients.h"
 #include "aerobat/control/backstepping.h"
+#include "aerobat/geometry/planform.h"
 #include "aerobat/simulation/closed_loop.h"
 
 namespace aerobat::simulation {
@@ -41,6 +43,25 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
 
+/// What every run of a scenario shares, loaded once: the planform and its aerodynamic constants.
+struct ScenarioModels {
+  geometry::Planform planform;
+  aero::AerodynamicConstants constants;
+};
+
+/// Loads the scenario's planform and its coefficients file (checked against the planform), or fits
+/// the planform in memory when the scenario names none.
+/// @throws InputError if the planform lacks mass properties or a propeller, or the files are bad.
+ScenarioModels load_models(const Scenario& scenario);
+
+/// The plant's parameters as multiples of the nominal ones (the controller keeps the nominal values):
+/// Monte Carlo's parameter errors. The finite-section plants scale every horizontal strip by k_h_scale
+/// and every vertical strip by k_v_scale (a strip's constant serves both its in- and out-of-wake parts).
+struct PlantPerturbation {
+  double k_h_scale = 1.0, k_hp_scale = 1.0, k_v_scale = 1.0, k_vp_scale = 1.0;
+  double mass_scale = 1.0, inertia_scale = 1.0;
+};
+
 /// Summary of a run.
 struct RunSummary {
   ClosedLoopResult result;
@@ -49,7 +70,13 @@ struct RunSummary {
   double max_attitude_error_rad = 0.0;
   double peak_angular_acceleration_radps2 = 0.0;
   double peak_angular_acceleration_in_hover_radps2 = 0.0;  ///< where the reference speed is below 1e-6 m/s
+  double peak_angular_rate_radps = 0.0;
   double peak_moment_Nm = 0.0, peak_thrust_N = 0.0;
+  /// Time the controller's command lay beyond the actuator's limits: thrust outside [0, max_thrust_N]
+  /// of the planform (whether or not the plant saturates it), a moment component beyond the
+  /// scenario's max_moment_Nm (only when one is set).
+  double thrust_saturated_s = 0.0, moment_saturated_s = 0.0;
+  double infeasible_lookup_s = 0.0;  ///< time the look-up rule reported the request infeasible
   long lyapunov_increases = 0;  ///< steps where V rose by more than 1e-9 relative
   long infeasible_steps = 0, fallback_steps = 0;
   double wall_time_s = 0.0;
@@ -58,6 +85,10 @@ struct RunSummary {
 
 /// Runs the scenario; writes the per-step log as CSV to `log` if not null (unit-suffixed columns).
 RunSummary run_scenario(const Scenario& scenario, std::ostream* log);
+/// The same with the models loaded once (for many runs: compare, Monte Carlo) and the plant perturbed.
+/// Thread-safe: runs share only `models`, read-only.
+RunSummary run_scenario(const Scenario& scenario, const ScenarioModels& models, const PlantPerturbation& perturbation,
+                        std::ostream* log);
 
 /// The CSV header of the log.
 std::string log_header();

@@ -1,0 +1,424 @@
+#include "aerobat/simulation/monte_carlo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "aerobat/io/yaml_reader.h"
+
+namespace aerobat::simulation {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose output is fixed by the algorithm,
+/// not by the standard library, so the draws are the same with any compiler.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t state) : state_(state) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  ///< in [0, 1)
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  /// A vector of uniformly random direction and a magnitude uniform in [0, max].
+  Eigen::Vector3d ball_vector(double max) {
+    const double z = uniform(-1.0, 1.0), phi = uniform(0.0, 2.0 * kPi), magnitude = max * uniform();
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    return magnitude * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string g17(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+const char* const kRunsHeader =
+    "run,position_error_x_m,position_error_y_m,position_error_z_m,velocity_error_x_mps,velocity_error_y_mps,"
+    "velocity_error_z_mps,attitude_error_x_rad,attitude_error_y_rad,attitude_error_z_rad,k_h_scale,k_hp_scale,"
+    "k_v_scale,k_vp_scale,mass_scale,inertia_scale,noise_seed,diverged,diverged_at_s,success,rms_position_error_m,"
+    "max_position_error_after_transient_m,max_attitude_error_rad,peak_moment_Nm,thrust_saturated_s";
+constexpr int kRunsColumns = 25;
+
+std::string spec_text(const Scenario& sc, const MonteCarloSpec& s) {
+  std::ostringstream os;
+  os << "scenario=" << sc.name << "; runs=" << s.runs << "; seed=" << s.seed
+     << "; max_position_error_m=" << g17(s.max_position_error_m)
+     << "; max_velocity_error_mps=" << g17(s.max_velocity_error_mps)
+     << "; max_attitude_error_rad=" << g17(s.max_attitude_error_rad) << "; k_fraction=" << g17(s.k_fraction)
+     << "; mass_fraction=" << g17(s.mass_fraction) << "; inertia_fraction=" << g17(s.inertia_fraction)
+     << "; noise_position_m=" << g17(s.noise.position_m) << "; noise_velocity_mps=" << g17(s.noise.velocity_mps)
+     << "; noise_attitude_rad=" << g17(s.noise.attitude_rad) << "; noise_rate_radps=" << g17(s.noise.rate_radps)
+     << "; success_position_error_m=" << g17(s.success_position_error_m);
+  return os.str();
+}
+
+std::string row(const MonteCarloRun& r) {
+  std::ostringstream os;
+  os << r.index;
+  for (int i = 0; i < 3; ++i) os << ',' << g17(r.position_error_m[i]);
+  for (int i = 0; i < 3; ++i) os << ',' << g17(r.velocity_error_mps[i]);
+  for (int i = 0; i < 3; ++i) os << ',' << g17(r.attitude_error_rad[i]);
+  const PlantPerturbation& p = r.plant;
+  for (double v : {p.k_h_scale, p.k_hp_scale, p.k_v_scale, p.k_vp_scale, p.mass_scale, p.inertia_scale}) {
+    os << ',' << g17(v);
+  }
+  os << ',' << r.noise_seed << ',' << (r.diverged ? 1 : 0) << ',' << g17(r.diverged_at_s) << ','
+     << (r.success ? 1 : 0);
+  for (double v : {r.rms_position_error_m, r.max_position_error_after_transient_m, r.max_attitude_error_rad,
+                   r.peak_moment_Nm, r.thrust_saturated_s}) {
+    os << ',' << g17(v);
+  }
+  return os.str();
+}
+
+std::string header_text(const std::string& campaign_line, Shard shard) {
+  return campaign_line + "\n# shard=" + std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n" +
+         kRunsHeader + "\n";
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t runs, Shard shard) {
+  return {runs * (shard.index - 1) / shard.count, runs * shard.index / shard.count};
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text, const std::string& field) {
+  unsigned long i = 0, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lu/%lu%c", &i, &n, &extra) != 2 || text.find('-') != std::string::npos || i < 1 ||
+      n < 1 || i > n) {
+    throw InputError("", 0, field, "expected i/n with 1 <= i <= n, e.g. 2/8", text);
+  }
+  return {i, n};
+}
+
+MonteCarloRun draw_run(const MonteCarloSpec& s, std::size_t index) {
+  SplitMix64 g(SplitMix64(s.seed).next() + 0xD1B54A32D192ED03ull * (static_cast<std::uint64_t>(index) + 1));
+  MonteCarloRun r;
+  r.index = index;
+  r.position_error_m = g.ball_vector(s.max_position_error_m);
+  r.velocity_error_mps = g.ball_vector(s.max_velocity_error_mps);
+  r.attitude_error_rad = g.ball_vector(s.max_attitude_error_rad);
+  r.plant.k_h_scale = g.uniform(1.0 - s.k_fraction, 1.0 + s.k_fraction);
+  r.plant.k_hp_scale = g.uniform(1.0 - s.k_fraction, 1.0 + s.k_fraction);
+  r.plant.k_v_scale = g.uniform(1.0 - s.k_fraction, 1.0 + s.k_fraction);
+  r.plant.k_vp_scale = g.uniform(1.0 - s.k_fraction, 1.0 + s.k_fraction);
+  r.plant.mass_scale = g.uniform(1.0 - s.mass_fraction, 1.0 + s.mass_fraction);
+  r.plant.inertia_scale = g.uniform(1.0 - s.inertia_fraction, 1.0 + s.inertia_fraction);
+  r.noise_seed = static_cast<unsigned>(g.next() >> 33);  // 31 bits: what a scenario file's seed allows
+  return r;
+}
+
+std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,
+                                           unsigned threads, const ProgressCallback& progress) {
+  if (!(scenario.options.duration_s > scenario.transient_s)) {
+    throw InputError(scenario.source_file, 0, "simulation.transient_s",
+                     "Monte Carlo judges success after the transient: it must end before the run does (duration " +
+                         g17(scenario.options.duration_s) + " s)",
+                     g17(scenario.transient_s));
+  }
+  if (scenario.options.control_at_stages && spec.noise.any()) {
+    throw InputError(scenario.source_file, 0, "simulation.control_at_stages",
+                     "Monte Carlo's estimator noise needs the sampled controller; use --no-noise or a sampled scenario",
+                     "true");
+  }
+  const ScenarioModels models = load_models(scenario);
+  const auto [first, last] = shard_range(spec.runs, shard);
+  std::vector<MonteCarloRun> runs(last - first);
+  parallel_for(
+      runs.size(), threads,
+      [&](std::size_t k) {
+        MonteCarloRun r = draw_run(spec, first + k);
+        Scenario sc = scenario;
+        sc.options.initial_position_offset_m = scenario.options.initial_position_offset_m + r.position_error_m;
+        sc.options.initial_velocity_offset_I_mps = scenario.options.initial_velocity_offset_I_mps + r.velocity_error_mps;
+        sc.options.initial_attitude_offset_B_rad = r.attitude_error_rad;
+        sc.noise = spec.noise;
+        sc.noise.seed = r.noise_seed;
+        const RunSummary s = run_scenario(sc, models, r.plant, nullptr);
+        r.diverged = s.result.diverged;
+        r.diverged_at_s = s.result.diverged ? s.result.diverged_at_s : 0.0;
+        r.rms_position_error_m = s.rms_position_error_m;
+        r.max_position_error_after_transient_m = s.max_position_error_after_transient_m;
+        r.max_attitude_error_rad = s.max_attitude_error_rad;
+        r.peak_moment_Nm = s.peak_moment_Nm;
+        r.thrust_saturated_s = s.thrust_saturated_s;
+        r.success = !r.diverged && r.max_position_error_after_transient_m <= spec.success_position_error_m;
+        runs[k] = r;
+      },
+      progress);
+  return runs;
+}
+
+std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec) {
+  std::string scenario_text;
+  if (!scenario.source_file.empty()) {
+    std::ifstream in(scenario.source_file, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    scenario_text = os.str();
+  }
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%016llx",
+                static_cast<unsigned long long>(fnv1a(spec_text(scenario, spec) + "\n" + scenario_text + "\n" +
+                                                      AEROBAT_VERSION)));
+  return buffer;
+}
+
+std::string runs_csv(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,
+                     const std::vector<MonteCarloRun>& runs) {
+  const std::string campaign =
+      "# aerobat monte carlo: " + spec_text(scenario, spec) + "; campaign=" + campaign_id(scenario, spec);
+  std::string text = header_text(campaign, shard);
+  for (const MonteCarloRun& r : runs) text += row(r) + "\n";
+  return text;
+}
+
+RunsFile read_runs_file(const std::string& path) {
+  const std::string text = io::yaml::read_text_file(path);
+  RunsFile f;
+  f.path = path;
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  auto fail = [&](const std::string& field, const std::string& problem, const std::string& value) {
+    throw InputError(path, line_number, field, problem, value);
+  };
+  std::getline(in, line);
+  ++line_number;
+  if (line.rfind("# aerobat monte carlo: ", 0) != 0) {
+    fail("", "not an aerobat Monte Carlo runs file (its first line must be '# aerobat monte carlo: ...')",
+         line.substr(0, 60));
+  }
+  f.campaign_line = line;
+  const std::size_t runs_at = line.find("; runs=");
+  if (runs_at == std::string::npos || std::sscanf(line.c_str() + runs_at, "; runs=%zu", &f.total_runs) != 1) {
+    fail("runs", "the campaign line has no run count", line.substr(0, 60));
+  }
+  std::getline(in, line);
+  ++line_number;
+  if (line.rfind("# shard=", 0) != 0) fail("shard", "expected '# shard=i/n' on the second line", line);
+  f.shard = parse_shard(line.substr(8), "shard");
+  std::getline(in, line);
+  ++line_number;
+  if (line != kRunsHeader) fail("header", "unexpected columns (this file is from another version?)", line.substr(0, 60));
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    std::istringstream h(kRunsHeader);
+    for (std::string c; std::getline(h, c, ',');) v.push_back(c);
+    return v;
+  }();
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    if (static_cast<int>(cells.size()) != kRunsColumns) {
+      fail("", "expected " + std::to_string(kRunsColumns) + " columns, got " + std::to_string(cells.size()),
+           line.substr(0, 60));
+    }
+    std::vector<double> v(kRunsColumns);
+    for (int c = 0; c < kRunsColumns; ++c) {
+      char* end = nullptr;
+      v[c] = std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || *end != '\0' || !std::isfinite(v[c])) fail(names[c], "not a finite number", cells[c]);
+    }
+    MonteCarloRun r;
+    r.index = static_cast<std::size_t>(v[0]);
+    if (v[0] < 0 || static_cast<double>(r.index) != v[0] || r.index >= f.total_runs) {
+      fail("run", "run index must be an integer in [0, " + std::to_string(f.total_runs) + ")", cells[0]);
+    }
+    r.position_error_m = Eigen::Vector3d(v[1], v[2], v[3]);
+    r.velocity_error_mps = Eigen::Vector3d(v[4], v[5], v[6]);
+    r.attitude_error_rad = Eigen::Vector3d(v[7], v[8], v[9]);
+    r.plant = {v[10], v[11], v[12], v[13], v[14], v[15]};
+    r.noise_seed = static_cast<unsigned>(v[16]);
+    r.diverged = v[17] != 0.0;
+    r.diverged_at_s = v[18];
+    r.success = v[19] != 0.0;
+    r.rms_position_error_m = v[20];
+    r.max_position_error_after_transient_m = v[21];
+    r.max_attitude_error_rad = v[22];
+    r.peak_moment_Nm = v[23];
+    r.thrust_saturated_s = v[24];
+    f.runs.push_back(r);
+  }
+  return f;
+}
+
+std::string merge_runs_files(const std::vector<RunsFile>& shards) {
+  if (shards.empty()) throw InputError("", 0, "shards", "no runs files given");
+  const RunsFile& first = shards.front();
+  std::map<std::size_t, const MonteCarloRun*> by_index;
+  std::map<std::size_t, std::string> owner;
+  for (const RunsFile& f : shards) {
+    if (f.campaign_line != first.campaign_line) {
+      throw InputError(f.path, 1, "campaign", "belongs to another campaign than " + first.path, f.campaign_line.substr(0, 80));
+    }
+    for (const MonteCarloRun& r : f.runs) {
+      const auto [it, inserted] = by_index.emplace(r.index, &r);
+      if (!inserted) {
+        throw InputError(f.path, 0, "run", "run also in " + owner[r.index] + " (a shard given twice?)",
+                         std::to_string(r.index));
+      }
+      owner[r.index] = f.path;
+    }
+  }
+  for (std::size_t i = 0; i < first.total_runs; ++i) {
+    if (!by_index.count(i)) {
+      throw InputError("", 0, "run", "missing from every file given (a shard not yet run or not given?)",
+                       std::to_string(i) + " of " + std::to_string(first.total_runs));
+    }
+  }
+  std::string text = header_text(first.campaign_line, {1, 1});
+  for (const auto& [index, r] : by_index) text += row(*r) + "\n";
+  return text;
+}
+
+void wilson_interval(std::size_t k, std::size_t n, double& lower, double& upper) {
+  if (n == 0) {
+    lower = 0.0;
+    upper = 1.0;
+    return;
+  }
+  const double z = 1.959963984540054, nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
+  lower = std::max(0.0, centre - half);
+  upper = std::min(1.0, centre + half);
+}
+
+MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs, const MonteCarloSpec& spec, int bins) {
+  MonteCarloSummary s;
+  s.max_position_error_m = spec.max_position_error_m;
+  s.max_velocity_error_mps = spec.max_velocity_error_mps;
+  s.max_attitude_error_rad = spec.max_attitude_error_rad;
+  auto make_bins = [&](double max) {
+    std::vector<SuccessBin> b(static_cast<std::size_t>(bins));
+    for (int i = 0; i < bins; ++i) {
+      b[i].lower = max * i / bins;
+      b[i].upper = max * (i + 1) / bins;
+    }
+    return b;
+  };
+  s.by_position = make_bins(spec.max_position_error_m);
+  s.by_velocity = make_bins(spec.max_velocity_error_mps);
+  s.by_attitude = make_bins(spec.max_attitude_error_rad);
+  s.by_combined = make_bins(1.0);
+  auto add = [&](std::vector<SuccessBin>& b, double value, double max, bool success) {
+    if (!(max > 0.0)) return;
+    const int i = std::clamp(static_cast<int>(std::floor(value / max * bins)), 0, bins - 1);
+    ++b[i].runs;
+    b[i].successes += success;
+  };
+  for (const MonteCarloRun& r : runs) {
+    ++s.runs;
+    s.successes += r.success;
+    s.diverged += r.diverged;
+    const double np = spec.max_position_error_m > 0 ? r.position_error_m.norm() / spec.max_position_error_m : 0.0;
+    const double nv = spec.max_velocity_error_mps > 0 ? r.velocity_error_mps.norm() / spec.max_velocity_error_mps : 0.0;
+    const double na = spec.max_attitude_error_rad > 0 ? r.attitude_error_rad.norm() / spec.max_attitude_error_rad : 0.0;
+    add(s.by_position, r.position_error_m.norm(), spec.max_position_error_m, r.success);
+    add(s.by_velocity, r.velocity_error_mps.norm(), spec.max_velocity_error_mps, r.success);
+    add(s.by_attitude, r.attitude_error_rad.norm(), spec.max_attitude_error_rad, r.success);
+    add(s.by_combined, std::max({np, nv, na}), 1.0, r.success);
+  }
+  s.rate = s.runs ? static_cast<double>(s.successes) / static_cast<double>(s.runs) : 0.0;
+  wilson_interval(s.successes, s.runs, s.wilson_lower, s.wilson_upper);
+  for (auto* b : {&s.by_position, &s.by_velocity, &s.by_attitude, &s.by_combined}) {
+    for (SuccessBin& bin : *b) {
+      bin.rate = bin.runs ? static_cast<double>(bin.successes) / static_cast<double>(bin.runs) : 0.0;
+      wilson_interval(bin.successes, bin.runs, bin.wilson_lower, bin.wilson_upper);
+    }
+  }
+  return s;
+}
+
+std::string summary_markdown(const MonteCarloSummary& s) {
+  std::ostringstream os;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu of %zu runs succeeded (%.1f %%, 95 %% Wilson interval %.1f-%.1f %%); %zu diverged.\n\n",
+                s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower, 100 * s.wilson_upper, s.diverged);
+  os << line;
+  auto table = [&](const char* title, const std::vector<SuccessBin>& bins, double scale, const char* unit) {
+    os << "| " << title << " (" << unit << ") | runs | successes | success rate | 95 % interval |\n|---|---|---|---|---|\n";
+    for (const SuccessBin& b : bins) {
+      std::snprintf(line, sizeof line, "| %.3g-%.3g | %zu | %zu | %.1f %% | %.1f-%.1f %% |\n", b.lower * scale,
+                    b.upper * scale, b.runs, b.successes, 100 * b.rate, 100 * b.wilson_lower, 100 * b.wilson_upper);
+      os << line;
+    }
+    os << "\n";
+  };
+  if (s.max_position_error_m > 0) table("initial position error", s.by_position, 1.0, "m");
+  if (s.max_velocity_error_mps > 0) table("initial velocity error", s.by_velocity, 1.0, "m/s");
+  if (s.max_attitude_error_rad > 0) table("initial attitude error", s.by_attitude, kRadToDeg, "deg");
+  table("largest normalised initial error", s.by_combined, 1.0, "fraction of the maximum");
+  return os.str();
+}
+
+MonteCarloSpec spec_from_campaign_line(const std::string& line, const std::string& path) {
+  MonteCarloSpec s;
+  auto get = [&](const char* key) {
+    const std::string k = std::string("; ") + key + "=";
+    std::size_t at = line.find(k);
+    if (at == std::string::npos) at = line.find(std::string(" ") + key + "=");
+    if (at == std::string::npos) throw InputError(path, 1, key, "missing from the campaign line");
+    const std::size_t start = line.find('=', at) + 1, end = line.find(';', start);
+    return line.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  };
+  auto number = [&](const char* key) {
+    const std::string text = get(key);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v)) throw InputError(path, 1, key, "not a finite number", text);
+    return v;
+  };
+  s.runs = static_cast<std::size_t>(number("runs"));
+  {
+    const std::string text = get("seed");
+    char* end = nullptr;
+    s.seed = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0') throw InputError(path, 1, "seed", "not an unsigned integer", text);
+  }
+  s.max_position_error_m = number("max_position_error_m");
+  s.max_velocity_error_mps = number("max_velocity_error_mps");
+  s.max_attitude_error_rad = number("max_attitude_error_rad");
+  s.k_fraction = number("k_fraction");
+  s.mass_fraction = number("mass_fraction");
+  s.inertia_fraction = number("inertia_fraction");
+  s.noise.position_m = number("noise_position_m");
+  s.noise.velocity_mps = number("noise_velocity_mps");
+  s.noise.attitude_rad = number("noise_attitude_rad");
+  s.noise.rate_radps = number("noise_rate_radps");
+  s.success_position_error_m = number("success_position_error_m");
+  return s;
+}
+
+}  // namespace aerobat::simulation
