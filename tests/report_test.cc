@@ -11,7 +11,9 @@
 #include <set>
 #include <sstream>
 
+#include "aerobat/cli/app.h"
 #include "aerobat/error.h"
+#include "aerobat/report/aero_sections.h"
 #include "aerobat/report/report_writer.h"
 #include "test_support.h"
 
@@ -196,6 +198,226 @@ TEST(ReportNumbers, AreFormattedWithNineSignificantDigits) {
   table.add_row({1, "x"});
   EXPECT_EQ(table.csv(), "a_deg,b\n1,x\n");
   EXPECT_THROW(table.add_row({1}), InternalError);
+}
+
+
+// ---------------------------------------------------------------------------------------------------
+// The aerodynamic sections and the command
+
+/// anchors.md gives Glauert's lift slopes to 6 significant digits (half a unit of the last digit is
+/// at most 1.2e-6 relative for 4.02839) and the span efficiencies to 4 decimals.
+constexpr double kLiftSlopeRelativeTolerance = 2e-6;
+constexpr double kSpanEfficiencyTolerance = 1e-4;
+/// The elliptic wing's lifting line equals the scalar equation to rounding (docs/lifting-line.md sec. 7);
+/// the lift slope at 0.01 deg differs from the small-angle closed form by O(a^2) ~ 1e-8.
+constexpr double kEllipticTolerance = 1e-8;
+constexpr double kEllipticSlopeRelativeTolerance = 1e-6;
+
+AeroReportOptions coarse_options() {
+  AeroReportOptions options;
+  options.stations = 40;
+  options.alpha_step_deg = 5.0;
+  return options;
+}
+
+TEST(ReportKnownAnswers, RectangularLiftSlopesAndSpanEfficienciesAreGlauertsSeries) {
+  const std::vector<LiftSlopeCheck> checks = compute_lift_slope_checks(testing::source_path("planforms"), coarse_options());
+  ASSERT_EQ(checks.size(), 5u);
+  const double expected_ar[] = {4, 6, 8, 10};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(checks[i].wing, "rectangular");
+    EXPECT_NEAR(checks[i].aspect_ratio, expected_ar[i], 1e-12);
+    EXPECT_NEAR(checks[i].CL_alpha_per_rad / checks[i].CL_alpha_expected_per_rad, 1.0, kLiftSlopeRelativeTolerance)
+        << "AR " << expected_ar[i];
+    EXPECT_NEAR(checks[i].span_efficiency, checks[i].span_efficiency_expected, kSpanEfficiencyTolerance);
+  }
+  EXPECT_EQ(checks[4].wing, "elliptic");
+  EXPECT_NEAR(checks[4].CL_alpha_expected_per_rad, 5.02655, 1e-5);  // anchors.md, AR 8
+  EXPECT_NEAR(checks[4].CL_alpha_per_rad / checks[4].CL_alpha_expected_per_rad, 1.0, kEllipticSlopeRelativeTolerance);
+  EXPECT_NEAR(checks[4].span_efficiency, 1.0, kEllipticSlopeRelativeTolerance);
+}
+
+TEST(ReportKnownAnswers, EllipticWingFollowsTheScalarEquationTo90Degrees) {
+  const EllipticCheck check = compute_elliptic_check(testing::source_path("planforms"), coarse_options());
+  ASSERT_EQ(check.alpha_deg.size(), 19u);
+  EXPECT_LT(check.max_abs_difference, kEllipticTolerance) << "at " << check.alpha_of_max_deg << " deg";
+}
+
+TEST(ReportFlatPlateData, HoernerAndCoryModelsGiveTheValuesOfTheAnchors) {
+  const double deg90 = testing::deg(90.0), deg45 = testing::deg(45.0);
+  constexpr double kTwoDigits = 0.005;  // anchors.md prints these to 2 decimals
+  EXPECT_NEAR(hoerner_lindenberg_CN(deg90, 4.0), 1.18, kTwoDigits);
+  EXPECT_NEAR(hoerner_lindenberg_CN(deg90, 6.0), 1.22, kTwoDigits);
+  EXPECT_NEAR(hoerner_lindenberg_CN(deg90, 2.0), 1.17, 0.01);  // "1.17 (AR <= 2)"
+  EXPECT_GE(hoerner_lindenberg_CN(deg45, 4.0), 1.03 - kTwoDigits);
+  EXPECT_LE(hoerner_lindenberg_CN(deg45, 4.0), 1.07 + kTwoDigits);
+  EXPECT_DOUBLE_EQ(cory_tedrake_CN(deg90), 2.0);
+  EXPECT_NEAR(cory_tedrake_CN(deg45), 1.41, kTwoDigits);
+}
+
+TEST(ReportAeroOptions, RejectsAStepThatDoesNotDivideNinetyDegrees) {
+  AeroReportOptions options;
+  options.alpha_step_deg = 7.0;
+  EXPECT_THROW(options.validate(), InputError);
+  options.alpha_step_deg = 20.0;  // 10, 30, 50, 70 are not on the grid
+  EXPECT_THROW(options.validate(), InputError);
+}
+
+struct CliResult {
+  int code;
+  std::string out, err;
+};
+
+CliResult run_cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = cli::run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+/// Changes the working directory for the lifetime of the object.
+class ScopedCwd {
+ public:
+  explicit ScopedCwd(const fs::path& dir) : old_(fs::current_path()) { fs::current_path(dir); }
+  ~ScopedCwd() { fs::current_path(old_); }
+
+ private:
+  fs::path old_;
+};
+
+class ReportCommandTest : public ReportWriterTest {
+ protected:
+  /// A small `aerobat forces` map of the Nexus (coefficients fitted in memory).
+  std::string write_forces_map() {
+    const std::string path = (dir_ / "forces.csv").string();
+    const CliResult r = run_cli({"forces", testing::source_path("planforms/nexus.yaml"), "--alpha", "-90:90:30", "--beta",
+                                 "0:15:15", "--rate", "0:2:2", "--thrust", "0:2:2", "-o", path});
+    EXPECT_EQ(r.code, 0) << r.err;
+    return path;
+  }
+  std::vector<std::string> report_args(const std::string& output) const {
+    return {"report", "--planform", testing::source_path("planforms/nexus.yaml"), "--alpha-step-deg", "5", "-n", "40",
+            "-o", output};
+  }
+};
+
+/// The files the index links: ![..](x.svg) and [..](x.csv) / (x.gp).
+std::vector<std::string> linked_files(const std::string& index) {
+  std::vector<std::string> files;
+  const std::regex link(R"(\]\(([a-z0-9_\-]+\.(svg|csv|gp))\))");
+  for (auto it = std::sregex_iterator(index.begin(), index.end(), link); it != std::sregex_iterator(); ++it) {
+    files.push_back((*it)[1].str());
+  }
+  return files;
+}
+
+TEST_F(ReportCommandTest, BuildsEveryFigureWithItsCsvAndSvgWithoutATerminal) {
+  ScopedEnv no_display("DISPLAY", std::nullopt);
+  ScopedEnv no_term("TERM", std::nullopt);
+  const std::string forces = write_forces_map();
+  ScopedCwd cwd(dir_);
+  std::vector<std::string> args = report_args("nexus");
+  args.insert(args.end(), {"--forces", "forces.csv"});
+  const CliResult r = run_cli(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote nexus/index.md"), std::string::npos) << r.out;
+  const std::string index = read_text(dir_ / "nexus" / "index.md");
+  const std::vector<std::string> links = linked_files(index);
+  std::set<std::string> svgs;
+  for (const std::string& f : links) {
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "nexus" / f)) << f;
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") svgs.insert(f);
+  }
+  EXPECT_GE(svgs.size(), 10u);  // 2 lift curves, 2 circulations, 2 known answers, 2 flat plates, 2 fidelity
+  for (const std::string& svg : svgs) {
+    const std::string stem = svg.substr(0, svg.size() - 4);
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "nexus" / (stem + ".gp"))) << stem;
+    EXPECT_EQ(read_text(dir_ / "nexus" / svg).rfind("<?xml", 0), 0u) << svg;
+  }
+  for (const char* stem : {"lift_curve_horizontal", "circulation_vertical", "lift_slope_checks", "elliptic_check",
+                           "flat_plate_horizontal", "fidelity_map_force", "fidelity_map_moment"}) {
+    EXPECT_EQ(svgs.count(std::string(stem) + ".svg"), 1u) << stem;
+  }
+  for (const auto& entry : fs::directory_iterator(dir_ / "nexus")) {
+    const std::string text = read_text(entry.path());
+    EXPECT_EQ(text.find(dir_.string()), std::string::npos) << entry.path() << " names the working directory";
+  }
+  EXPECT_EQ(index.find(dir_.string()), std::string::npos);
+  EXPECT_NE(index.find("aerobat report --planform"), std::string::npos);
+  EXPECT_NE(index.find("fingerprint"), std::string::npos);
+}
+
+TEST_F(ReportCommandTest, KnownAnswerTableHoldsTheAnchorsWithinTolerance) {
+  const CliResult r = run_cli(report_args((dir_ / "nexus").string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir_ / "nexus" / "lift_slope_checks.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "wing,aspect_ratio,CL_alpha_per_rad,CL_alpha_expected_per_rad,CL_alpha_relative_error,span_efficiency,"
+            "span_efficiency_expected,span_efficiency_error");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    std::string cell;
+    while (std::getline(fields, cell, ',')) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u) << line;
+    const double tolerance = cells[0] == "elliptic" ? kEllipticSlopeRelativeTolerance : kLiftSlopeRelativeTolerance;
+    EXPECT_LT(std::abs(std::stod(cells[4])), tolerance) << line;
+    EXPECT_LT(std::abs(std::stod(cells[7])), kSpanEfficiencyTolerance) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5);
+}
+
+TEST_F(ReportCommandTest, WritesByteIdenticalReportsForTheSameInputs) {
+  ScopedCwd cwd(dir_);
+  ASSERT_EQ(run_cli(report_args("first")).code, 0);
+  ASSERT_EQ(run_cli(report_args("second")).code, 0);
+  for (const auto& entry : fs::directory_iterator(dir_ / "first")) {
+    const std::string name = entry.path().filename().string();
+    std::string expected = read_text(entry.path());
+    if (name == "index.md") {  // the regeneration command names its own output directory
+      const std::size_t at = expected.find("-o first");
+      ASSERT_NE(at, std::string::npos);
+      expected.replace(at, 8, "-o second");
+    }
+    EXPECT_EQ(read_text(dir_ / "second" / name), expected) << name;
+  }
+}
+
+TEST_F(ReportCommandTest, MissingGnuplotGivesAClearMessageAndWritesNothing) {
+  ScopedEnv env("AEROBAT_GNUPLOT", std::string("/nonexistent"));
+  const CliResult r = run_cli(report_args((dir_ / "nexus").string()));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err,
+            "aerobat: error: gnuplot not found (AEROBAT_GNUPLOT=/nonexistent is not an executable file): install it "
+            "with tools/install-deps.sh (Debian package gnuplot-nox)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "nexus"));
+  EXPECT_FALSE(fs::exists(dir_ / ".nexus.partial"));
+}
+
+TEST_F(ReportCommandTest, MissingGnuplotLeavesAnExistingReportUntouched) {
+  fs::create_directories(dir_ / "nexus");
+  std::ofstream(dir_ / "nexus" / "index.md") << "old report";
+  ScopedEnv env("AEROBAT_GNUPLOT", std::nullopt);
+  ScopedEnv path("PATH", (dir_ / "no-gnuplot-here").string());
+  const CliResult r = run_cli(report_args((dir_ / "nexus").string()));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("gnuplot not found (looked for 'gnuplot' on PATH)"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(dir_ / "nexus" / "index.md"), "old report");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "nexus"), fs::directory_iterator()), 1);
+}
+
+TEST_F(ReportCommandTest, FidelityMapWithoutTheForcesColumnsNamesFileAndColumn) {
+  std::ofstream(dir_ / "forces.csv") << "alpha_deg,beta_deg\n0,0\n";
+  std::vector<std::string> args = report_args((dir_ / "nexus").string());
+  args.insert(args.end(), {"--forces", (dir_ / "forces.csv").string()});
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("forces.csv:1: p_radps: missing column"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "nexus"));
+  EXPECT_FALSE(fs::exists(dir_ / ".nexus.partial"));
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+// `aerobat report`: planform (+ forces map, closed-loop results) -> reports/<name>/ with a Markdown
+// index, SVG figures drawn by gnuplot and every figure's data as CSV (docs/report.md).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "aerobat/geometry/planform.h"
+#include "aerobat/report/aero_sections.h"
+#include "aerobat/report/closed_loop_sections.h"
+#include "aerobat/report/report_writer.h"
+#include "commands.h"
+
+namespace aerobat::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A path as the report shows it: as given if relative; an absolute path below the current directory
+/// relative to it (the committed reports must not depend on where the repository is); else absolute.
+std::string display_path(const std::string& path) {
+  const fs::path p = fs::path(path).lexically_normal();
+  if (p.is_relative()) return p.generic_string();
+  std::error_code ec;
+  const fs::path relative = p.lexically_relative(fs::current_path(ec));
+  if (!ec && !relative.empty() && *relative.begin() != "..") return relative.generic_string();
+  return p.generic_string();
+}
+
+/// Quotes a word for a POSIX shell command line when it needs it.
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./:=+,") ==
+                           std::string::npos) {
+    return word;
+  }
+  std::string out = "'";
+  for (char ch : word) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+std::string hex16(std::uint64_t v) {
+  char buffer[20];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+/// The commands that regenerate the report's inputs and the report itself.
+std::string regeneration_commands(const ReportArgs& a, const std::string& output, const std::string& name) {
+  std::ostringstream os;
+  const std::string planform = shell_word(display_path(a.planform));
+  if (!a.coefficients.empty()) {
+    os << "aerobat fit " << planform << " -o " << shell_word(display_path(a.coefficients)) << "\n";
+  }
+  if (!a.forces.empty()) {
+    os << "aerobat forces " << planform;
+    if (!a.coefficients.empty()) os << " --coefficients " << shell_word(display_path(a.coefficients));
+    os << " -o " << shell_word(display_path(a.forces)) << "\n";
+  }
+  os << "aerobat report --planform " << planform;
+  if (!a.coefficients.empty()) os << " --coefficients " << shell_word(display_path(a.coefficients));
+  if (!a.forces.empty()) os << " --forces " << shell_word(display_path(a.forces));
+  if (!a.compare.empty()) os << " --compare " << shell_word(display_path(a.compare));
+  if (!a.montecarlo.empty()) os << " --montecarlo " << shell_word(display_path(a.montecarlo));
+  if (!a.planforms_dir.empty()) os << " --planforms-dir " << shell_word(display_path(a.planforms_dir));
+  if (a.alpha_step_deg != 1.0) os << " --alpha-step-deg " << report::format_number(a.alpha_step_deg);
+  if (a.stations > 0) os << " -n " << a.stations;
+  if (!a.name.empty()) os << " --name " << shell_word(name);
+  os << " -o " << shell_word(display_path(output)) << "\n";
+  return os.str();
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, ReportArgs& a) {
+  CLI::App* cmd = app.add_subcommand("report", "write reports/<name>/: Markdown index, SVG figures (gnuplot), CSV data");
+  cmd->add_option("--planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
+  cmd->add_option("--coefficients", a.coefficients, "coefficients file to compare with the report's own fit");
+  cmd->add_option("--forces", a.forces, "CSV of `aerobat forces`: the open-loop fidelity map section");
+  cmd->add_option("--compare", a.compare, "output directory of `aerobat compare`: closed-loop sections");
+  cmd->add_option("--montecarlo", a.montecarlo, "output directory of `aerobat montecarlo`: Monte Carlo section");
+  cmd->add_option("--planforms-dir", a.planforms_dir,
+                  "where rectangular_ar{4,6,8,10}.yaml and elliptic_ar8.yaml are (default: the planform's directory)");
+  cmd->add_option("--alpha-step-deg", a.alpha_step_deg, "sweep step of the aerodynamic sections in deg (divides 90)")
+      ->check(CLI::Range(0.01, 45.0))
+      ->capture_default_str();
+  cmd->add_option("-n,--n-stations", a.stations, "span-wise stations per plate (default: the planform's)")
+      ->check(CLI::Range(8, 2000));
+  cmd->add_option("--name", a.name, "report name (default: the planform file's stem)");
+  cmd->add_option("-o,--output", a.output, "report directory (default: reports/<name>)");
+}
+
+int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
+  (void)err;
+  // Before any work: without gnuplot there is no report, and nothing is written.
+  const std::string gnuplot = report::find_gnuplot();
+  report::AeroReportOptions options;
+  options.alpha_step_deg = a.alpha_step_deg;
+  options.stations = a.stations;
+  options.validate();
+  const geometry::Planform planform = geometry::load_planform(a.planform);
+  const std::string name = a.name.empty() ? fs::path(a.planform).stem().string() : a.name;
+  const std::string output = a.output.empty() ? "reports/" + name : a.output;
+  const std::string planforms_dir =
+      a.planforms_dir.empty() ? fs::path(a.planform).parent_path().string() : a.planforms_dir;
+
+  report::ReportWriter writer(output, gnuplot);
+  writer.heading(1, "aerobat report: " + name);
+  writer.paragraph("- aerobat " + std::string(AEROBAT_VERSION) + "\n- planform: " + planform.name + " (`" +
+                   display_path(a.planform) + "`, fingerprint " + hex16(planform.fingerprint()) + ")\n" +
+                   "- contents and methods: docs/report.md\n\nRegenerate (from the repository root, after building):");
+  writer.code_block(regeneration_commands(a, output, name));
+
+  const report::PlanformAero aero = report::compute_planform_aero(planform, options);
+  report::add_lift_curve_section(planform, aero, writer);
+  report::add_circulation_section(aero, options, writer);
+  report::add_known_answers_section(planforms_dir.empty() ? "." : planforms_dir, options, writer);
+  report::add_flat_plate_section(aero, writer);
+  if (!a.coefficients.empty()) {
+    report::add_coefficients_section(planform, aero, a.coefficients, display_path(a.coefficients), writer);
+  }
+  if (!a.forces.empty()) report::add_fidelity_map_section(a.forces, display_path(a.forces), writer);
+  report::ClosedLoopInputs closed_loop;
+  closed_loop.compare_dir = a.compare;
+  closed_loop.montecarlo_dir = a.montecarlo;
+  report::add_closed_loop_sections(closed_loop, writer);
+  writer.commit();
+
+  int figures = 0;
+  for (const std::string& f : writer.files()) figures += f.size() > 4 && f.compare(f.size() - 4, 4, ".svg") == 0;
+  out << planform.name << ": report with " << figures << " figures, " << writer.files().size() << " files\n";
+  out << "wrote " << display_path(output) << "/index.md\n";
+  return 0;
+}
+
+}  // namespace aerobat::cli
