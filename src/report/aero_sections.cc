@@ -124,8 +124,9 @@ void AeroReportOptions::validate() const {
   for (double a : circulation_angles_deg) {
     const double k = a / alpha_step_deg;
     if (!(a >= 0.0 && a <= 90.0) || std::abs(k - std::round(k)) > 1e-9) {
-      throw InputError("", 0, "circulation angle", "must lie on the sweep grid 0:90:" + format_number(alpha_step_deg),
-                       format_number(a));
+      throw InputError("", 0, "--alpha-step-deg",
+                       "must put the circulation angle " + format_number(a) + " deg (fig. A-12) on the sweep grid",
+                       format_number(alpha_step_deg));
     }
   }
   if (!(glauert_stations >= 8 && glauert_stations <= 2000)) {
