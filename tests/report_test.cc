@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -418,6 +419,64 @@ TEST_F(ReportCommandTest, FidelityMapWithoutTheForcesColumnsNamesFileAndColumn) 
   EXPECT_NE(r.err.find("forces.csv:1: p_radps: missing column"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "nexus"));
   EXPECT_FALSE(fs::exists(dir_ / ".nexus.partial"));
+}
+
+
+TEST_F(ReportCommandTest, GnuplotFailureIsExitStatusThreeNamingTheScriptAndLeavesNothing) {
+  const fs::path fake = dir_ / "fake-gnuplot";
+  std::ofstream(fake) << "#!/bin/sh\necho 'fake gnuplot: cannot draw' >&2\nexit 1\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  ScopedEnv env("AEROBAT_GNUPLOT", fake.string());
+  const CliResult r = run_cli(report_args((dir_ / "nexus").string()));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("gnuplot failed on " + (dir_ / "nexus").string() + "/lift_curve_horizontal.gp (exit status 1): "
+                       "fake gnuplot: cannot draw"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "nexus"));
+  EXPECT_FALSE(fs::exists(dir_ / ".nexus.partial"));
+}
+
+TEST_F(ReportWriterTest, DrawsThreeDimensionalAndLogScaleFiguresAndRawBodies) {
+  const fs::path out = dir_ / "report";
+  {
+    ReportWriter writer(out.string(), find_gnuplot());
+    CsvTable path({"t_s", "x_m", "y_m", "z_m", "error_m"});
+    for (int i = 0; i <= 20; ++i) {
+      const double t = 0.1 * i;
+      path.add_row({t, std::cos(t), std::sin(t), -t, 1e-3 * std::exp(t)});
+    }
+    writer.write_csv("path.csv", path);
+    FigureSpec trajectory;
+    trajectory.stem = "trajectory";
+    trajectory.title = "helix";
+    trajectory.three_d = true;
+    trajectory.x_label = "x (m)";
+    trajectory.y_label = "y (m)";
+    trajectory.z_label = "z (m)";
+    trajectory.extra_settings = {"set view equal xyz"};
+    trajectory.series.push_back({"path.csv", "x_m", "y_m", "z_m", "flown", PlotStyle::kLines, "", 0.0, "lw 2"});
+    writer.figure(trajectory);
+    FigureSpec errors;
+    errors.stem = "errors";
+    errors.title = "error";
+    errors.log_y = true;
+    errors.series.push_back({"path.csv", "t_s", "error_m", "", "error", PlotStyle::kLinesPoints, "", 0.0, ""});
+    writer.figure(errors);
+    FigureSpec raw;
+    raw.stem = "raw";
+    raw.title = "raw";
+    raw.raw_body = "plot 'path.csv' using 1:2 skip 1 with lines notitle";
+    raw.data_files = {"path.csv"};
+    writer.figure(raw);
+    writer.commit();
+  }
+  EXPECT_NE(read_text(out / "trajectory.gp").find("splot 'path.csv' using (column(2)):(column(3)):(column(4))"),
+            std::string::npos)
+      << read_text(out / "trajectory.gp");
+  EXPECT_NE(read_text(out / "errors.gp").find("set logscale y"), std::string::npos);
+  EXPECT_NE(read_text(out / "index.md").find("Data: [path.csv](path.csv); script: [raw.gp](raw.gp)"), std::string::npos);
+  for (const char* svg : {"trajectory.svg", "errors.svg", "raw.svg"}) EXPECT_GT(fs::file_size(out / svg), 1000u) << svg;
 }
 
 }  // namespace
