@@ -1,15 +1,560 @@
-// Initial stub of the closed-loop sections: replaced by the real sections (trajectories, hover angular
-// acceleration, error histories, fidelity table, Monte Carlo) that read `aerobat compare` and
-// `aerobat montecarlo` output.
+// The closed-loop sections of `aerobat report`: the fidelity comparison (`aerobat compare`'s metrics and
+// logs) and the Monte Carlo campaigns (`aerobat montecarlo` runs files). Figures follow the thesis:
+// 3-D trajectories against the reference (figs. 5-4, 6-2), angular acceleration in hover for both
+// look-up rules (fig. 5-6), and error histories, plus the tables the thesis left open (ch. 8).
 #include "aerobat/report/closed_loop_sections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "aerobat/simulation/monte_carlo.h"
 
 namespace aerobat::report {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Figures show the logs at this interval at most: enough for curves of seconds, small enough to commit.
+constexpr double kFigureInterval_s = 0.05;
+/// Tick labels of logarithmic axes (gnuplot's default prints every decade with seven decimals).
+constexpr const char* kLogFormat = "set format y '%.0e'";
+
+/// A CSV file read for the report: comment lines (#) skipped, the first other line is the header.
+class CsvInput {
+ public:
+  explicit CsvInput(std::string path) : path_(std::move(path)) {
+    std::ifstream in(path_);
+    if (!in) throw InputError(path_, 0, "", "cannot open the file");
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.empty() || line[0] == '#') continue;
+      if (columns_.empty()) {
+        columns_ = split(line);
+        header_line_ = number;
+        continue;
+      }
+      rows_.push_back(split(line));
+      lines_.push_back(number);
+      if (rows_.back().size() != columns_.size()) {
+        throw InputError(path_, number, "", "expected " + std::to_string(columns_.size()) + " cells, got " +
+                                                std::to_string(rows_.back().size()),
+                         line.substr(0, 60));
+      }
+    }
+    if (columns_.empty()) throw InputError(path_, 0, "", "empty file: no header line");
+  }
+  std::size_t size() const { return rows_.size(); }
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(columns_.begin(), columns_.end(), name);
+    if (it == columns_.end()) throw InputError(path_, header_line_, name, "missing column");
+    return static_cast<std::size_t>(it - columns_.begin());
+  }
+  const std::string& text(std::size_t row, std::size_t col) const { return rows_[row][col]; }
+  double number(std::size_t row, std::size_t col) const {
+    const std::string& cell = rows_[row][col];
+    char* end = nullptr;
+    const double v = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0') throw InputError(path_, lines_[row], columns_[col], "not a number", cell);
+    return v;
+  }
+
+ private:
+  static std::vector<std::string> split(const std::string& line) {  // RFC 4180 quotes, as compare writes
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (c == '"') {
+        if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+          cells.back() += '"';
+          ++i;
+        } else {
+          quoted = !quoted;
+        }
+      } else if (c == ',' && !quoted) {
+        cells.emplace_back();
+      } else {
+        cells.back() += c;
+      }
+    }
+    return cells;
+  }
+  std::string path_;
+  int header_line_ = 0;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+  std::vector<int> lines_;
+};
+
+/// One row of metrics.csv, with the fields the report uses.
+struct Metric {
+  std::string scenario, trajectory, lookup, plant, option, reason;
+  bool diverged = false;
+  double diverged_at_s = 0, rms_m = 0, max_m = 0, rms_after_m = 0, max_attitude_deg = 0, peak_rate_radps = 0,
+         peak_wdot = 0, peak_wdot_hover = 0, peak_moment_Nm = 0, peak_thrust_N = 0, thrust_sat_s = 0,
+         moment_sat_s = 0, infeasible_s = 0;
+  std::string label() const { return scenario + "." + lookup + "." + plant + "." + option; }
+};
+
+std::vector<Metric> read_metrics(const std::string& path) {
+  const CsvInput csv(path);
+  std::vector<Metric> out;
+  const auto c = [&](const char* name) { return csv.column(name); };
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    Metric m;
+    m.scenario = csv.text(r, c("scenario"));
+    m.trajectory = csv.text(r, c("trajectory"));
+    m.lookup = csv.text(r, c("lookup"));
+    m.plant = csv.text(r, c("plant"));
+    m.option = csv.text(r, c("option"));
+    m.reason = csv.text(r, c("divergence_reason"));
+    m.diverged = csv.number(r, c("diverged")) != 0.0;
+    m.diverged_at_s = csv.number(r, c("diverged_at_s"));
+    m.rms_m = csv.number(r, c("rms_position_error_m"));
+    m.max_m = csv.number(r, c("max_position_error_m"));
+    m.rms_after_m = csv.number(r, c("rms_position_error_after_transient_m"));
+    m.max_attitude_deg = csv.number(r, c("max_attitude_error_deg"));
+    m.peak_rate_radps = csv.number(r, c("peak_angular_rate_radps"));
+    m.peak_wdot = csv.number(r, c("peak_angular_acceleration_radps2"));
+    m.peak_wdot_hover = csv.number(r, c("peak_angular_acceleration_in_hover_radps2"));
+    m.peak_moment_Nm = csv.number(r, c("peak_moment_Nm"));
+    m.peak_thrust_N = csv.number(r, c("peak_thrust_N"));
+    m.thrust_sat_s = csv.number(r, c("thrust_saturated_s"));
+    m.moment_sat_s = csv.number(r, c("moment_saturated_s"));
+    m.infeasible_s = csv.number(r, c("infeasible_lookup_s"));
+    out.push_back(m);
+  }
+  if (out.empty()) throw InputError(path, 0, "", "no runs in the metrics file");
+  return out;
+}
+
+std::string outcome_cell(const Metric& m) {
+  if (!m.diverged) return format_number(m.rms_m);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "diverged at %.3g s", m.diverged_at_s);
+  return buffer;
+}
+
+std::string short_reason(const std::string& reason) {
+  if (reason.empty()) return "-";
+  if (reason.rfind("attitude blow-up", 0) == 0) return "attitude blow-up";
+  if (reason.rfind("position error", 0) == 0) return "position error bound";
+  return "non-finite state";
+}
+
+template <typename T>
+void add_unique(std::vector<T>& v, const T& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+/// The rows of a log, every `interval_s` seconds at most, with the named columns.
+struct LogSeries {
+  std::vector<std::vector<double>> rows;  ///< one vector per kept log row, in `columns` order
+};
+LogSeries read_log(const std::string& path, const std::vector<std::string>& columns) {
+  const CsvInput csv(path);
+  std::vector<std::size_t> index;
+  for (const std::string& c : columns) index.push_back(csv.column(c));
+  const std::size_t t = csv.column("t_s");
+  LogSeries out;
+  double next_s = -1e300;
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    const double t_s = csv.number(r, t);
+    if (t_s + 1e-9 < next_s && r + 1 != csv.size()) continue;  // the last row is always kept
+    next_s = t_s + kFigureInterval_s;
+    std::vector<double> row;
+    for (std::size_t i : index) row.push_back(csv.number(r, i));
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::string stem_of(const std::string& text) {
+  std::string s;
+  for (char c : text) s += (std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_');
+  return s;
+}
+
+const std::vector<std::string> kPlantOrder = {"simple", "finite_section", "finite_section_no_omega",
+                                              "finite_section_no_wake"};
+
+void add_fidelity_tables(const std::vector<Metric>& metrics, ReportWriter& writer) {
+  // Headline: RMS position error (or the divergence time) per plant, for each option.
+  std::vector<std::string> plants, options;
+  for (const std::string& p : kPlantOrder) {
+    for (const Metric& m : metrics) {
+      if (m.plant == p) {
+        add_unique(plants, p);
+        break;
+      }
+    }
+  }
+  for (const Metric& m : metrics) add_unique(options, m.option);
+  std::vector<std::string> columns = {"scenario", "lookup", "option"};
+  for (const std::string& p : plants) columns.push_back(p + "_rms_position_error_m");
+  CsvTable headline(columns);
+  std::vector<std::pair<std::string, std::string>> cases;
+  for (const Metric& m : metrics) add_unique(cases, {m.scenario, m.lookup});
+  for (const std::string& option : options) {
+    for (const auto& [scenario, lookup] : cases) {
+      std::vector<Cell> row = {scenario, lookup, option};
+      bool any = false;
+      for (const std::string& p : plants) {
+        std::string cell = "-";
+        for (const Metric& m : metrics) {
+          if (m.scenario == scenario && m.lookup == lookup && m.plant == p && m.option == option) {
+            cell = outcome_cell(m);
+            any = true;
+          }
+        }
+        row.emplace_back(cell);
+      }
+      if (any) headline.add_row(row);
+    }
+  }
+  writer.table({"fidelity_headline", "RMS position error by plant (m), or when the run diverged",
+                "Every run is flown by the controller designed on the simple model (fitted k, no aerodynamic "
+                "moment). Columns are the plants it is flown on: the simple model itself, the finite-section "
+                "strip model (angular velocity and propeller wash per strip, aerodynamic moment), and that model "
+                "without the w x p term or without the propeller wash. Options: nominal; saturation (thrust "
+                "clamped to the propeller's limit, each moment component limited); noise (Gaussian estimator "
+                "noise); feedforward (diagnostic: the controller is handed the plant's own aerodynamic moment, "
+                "so it is no longer the simple-model controller).",
+                headline});
+
+  CsvTable full({"scenario", "lookup", "plant", "option", "rms_position_error_m", "max_position_error_m",
+                 "rms_position_error_after_transient_m", "max_attitude_error_deg", "peak_angular_rate_radps",
+                 "peak_angular_acceleration_radps2", "peak_angular_acceleration_in_hover_radps2", "peak_moment_Nm",
+                 "peak_thrust_N", "thrust_saturated_s", "moment_saturated_s", "infeasible_lookup_s", "diverged_at_s",
+                 "divergence"});
+  for (const Metric& m : metrics) {
+    full.add_row({m.scenario, m.lookup, m.plant, m.option, m.rms_m, m.max_m,
+                  m.diverged ? Cell("-") : Cell(m.rms_after_m), m.max_attitude_deg, m.peak_rate_radps, m.peak_wdot,
+                  m.peak_wdot_hover, m.peak_moment_Nm, m.peak_thrust_N, m.thrust_sat_s, m.moment_sat_s,
+                  m.infeasible_s, m.diverged ? Cell(m.diverged_at_s) : Cell("-"), short_reason(m.reason)});
+  }
+  writer.table({"fidelity_table", "Every run of the comparison",
+                "Metrics up to the end of the run or to the divergence (errors of the true state; the time "
+                "columns count the controller's command beyond the actuator limits and the look-up rule's "
+                "infeasible requests). Divergence: position error beyond the scenario's bound, a body rate "
+                "beyond 200 rad/s, or a non-finite state. The full precision values and the divergence "
+                "messages are in the comparison's metrics.csv.",
+                full});
+}
+
+/// Error histories: |p - p_ref| against time on every plant, one figure per scenario and look-up rule.
+void add_error_histories(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
+  std::vector<std::pair<std::string, std::string>> cases;
+  for (const Metric& m : metrics) {
+    if (m.option == "nominal") add_unique(cases, {m.scenario, m.lookup});
+  }
+  for (const auto& [scenario, lookup] : cases) {
+    CsvTable data({"plant_id", "t_s", "err_m"});
+    FigureSpec fig;
+    fig.stem = "error_" + stem_of(scenario) + "_" + stem_of(lookup);
+    fig.title = "Position error, " + scenario + ", " + lookup + " look-up";
+    fig.x_label = "time t (s)";
+    fig.y_label = "position error |p - p_ref| (m)";
+    fig.log_y = true;
+    fig.extra_settings = {kLogFormat};
+    fig.key = "bottom right";
+    std::string caption = "Nominal option. ";
+    int id = 0;
+    for (const std::string& plant : kPlantOrder) {
+      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+        return m.scenario == scenario && m.lookup == lookup && m.plant == plant && m.option == "nominal";
+      });
+      if (it == metrics.end()) continue;
+      ++id;
+      const LogSeries log = read_log(logs + "/" + it->label() + ".csv", {"t_s", "err_m"});
+      for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-9)});
+      Series s;
+      s.csv_file = fig.stem + ".csv";
+      s.x_column = "t_s";
+      s.y_column = "err_m";
+      s.where_column = "plant_id";
+      s.where_equals = id;
+      s.label = plant + (it->diverged ? " (diverged)" : "");
+      fig.series.push_back(s);
+      caption += plant + ": " + (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s" : "RMS " + format_number(it->rms_m) + " m") + ". ";
+    }
+    if (fig.series.empty()) continue;
+    writer.write_csv(fig.stem + ".csv", data);
+    fig.caption = caption + "Logs shown every " + format_number(kFigureInterval_s) + " s; errors floored at 1e-9 m for the log scale.";
+    writer.figure(fig);
+  }
+}
+
+/// 3-D trajectories against the reference (figs. 5-4, 6-2): the simple plant, with the finite-section
+/// plant's track up to its divergence.
+void add_trajectories(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
+  std::vector<std::pair<std::string, std::string>> cases;
+  for (const Metric& m : metrics) {
+    if (m.option == "nominal" && m.plant == "simple" && !m.diverged) add_unique(cases, {m.scenario, m.lookup});
+  }
+  for (const auto& [scenario, lookup] : cases) {
+    const std::string trajectory =
+        std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) { return m.scenario == scenario; })->trajectory;
+    if (trajectory == "hover_to_hover") continue;  // a straight line: its figure is the angular acceleration
+    FigureSpec fig;
+    fig.stem = "trajectory_" + stem_of(scenario) + "_" + stem_of(lookup);
+    fig.title = "Trajectory, " + scenario + ", " + lookup + " look-up";
+    fig.three_d = true;
+    fig.x_label = "north x (m)";
+    fig.y_label = "east y (m)";
+    fig.z_label = "altitude -z (m)";
+    fig.key = "top right";
+    fig.extra_settings = {"set view 60, 30", "set ticslevel 0"};
+    CsvTable data({"plant_id", "t_s", "x_m", "y_m", "altitude_m", "ref_x_m", "ref_y_m", "ref_altitude_m"});
+    std::string caption;
+    int id = 0;
+    for (const std::string& plant : {std::string("simple"), std::string("finite_section")}) {
+      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+        return m.scenario == scenario && m.lookup == lookup && m.plant == plant && m.option == "nominal";
+      });
+      if (it == metrics.end()) continue;
+      ++id;
+      const LogSeries log =
+          read_log(logs + "/" + it->label() + ".csv", {"t_s", "x_m", "y_m", "z_m", "ref_x_m", "ref_y_m", "ref_z_m"});
+      for (const auto& r : log.rows) data.add_row({id, r[0], r[1], r[2], -r[3], r[4], r[5], -r[6]});
+      if (id == 1) {
+        Series ref;
+        ref.csv_file = fig.stem + ".csv";
+        ref.x_column = "ref_x_m";
+        ref.y_column = "ref_y_m";
+        ref.z_column = "ref_altitude_m";
+        ref.where_column = "plant_id";
+        ref.where_equals = 1;
+        ref.label = "reference";
+        ref.style_extra = "lw 2 dt 2 lc rgb '#555555'";
+        fig.series.push_back(ref);
+      }
+      Series s;
+      s.csv_file = fig.stem + ".csv";
+      s.x_column = "x_m";
+      s.y_column = "y_m";
+      s.z_column = "altitude_m";
+      s.where_column = "plant_id";
+      s.where_equals = id;
+      s.label = plant + " plant" + (it->diverged ? " (until it diverged at " + format_number(it->diverged_at_s) + " s)" : "");
+      fig.series.push_back(s);
+      caption += plant + " plant: " +
+                 (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s"
+                               : "RMS error " + format_number(it->rms_m) + " m, after the transient " +
+                                     format_number(it->rms_after_m) + " m") +
+                 ". ";
+    }
+    writer.write_csv(fig.stem + ".csv", data);
+    fig.caption = (trajectory == "helix" ? "Thesis fig. 5-4. " : trajectory == "four_point_hover" ? "Thesis fig. 6-2. " : "") + caption;
+    writer.figure(fig);
+  }
+}
+
+/// Angular acceleration in hover for both look-up rules (fig. 5-6), on the simple plant.
+void add_hover_angular_acceleration(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
+  std::vector<const Metric*> runs;
+  for (const Metric& m : metrics) {
+    if (m.trajectory == "hover_to_hover" && m.plant == "simple" && (m.option == "nominal" || m.option == "saturation")) {
+      runs.push_back(&m);
+    }
+  }
+  if (runs.empty()) return;
+  FigureSpec fig;
+  fig.stem = "hover_angular_acceleration";
+  fig.title = "Angular acceleration, hover to hover, both look-up rules";
+  fig.x_label = "time t (s)";
+  fig.y_label = "angular acceleration |dw/dt| (rad/s^2)";
+  fig.log_y = true;
+  fig.extra_settings = {kLogFormat};
+  fig.key = "top right";
+  CsvTable data({"run_id", "t_s", "wdot_radps2"});
+  std::string caption =
+      "Thesis fig. 5-6, simple plant. The reference hovers for 0-4 s and from 8 s on. ";
+  int id = 0;
+  for (const Metric* m : runs) {
+    ++id;
+    const LogSeries log = read_log(logs + "/" + m->label() + ".csv", {"t_s", "wdot_radps2"});
+    for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-6)});
+    Series s;
+    s.csv_file = fig.stem + ".csv";
+    s.x_column = "t_s";
+    s.y_column = "wdot_radps2";
+    s.where_column = "run_id";
+    s.where_equals = id;
+    s.style = PlotStyle::kLinesPoints;
+    s.style_extra = "pt 7 ps 0.3";
+    s.label = m->lookup + ", " + m->option + (m->diverged ? " (diverged)" : "");
+    fig.series.push_back(s);
+    caption += m->lookup + " (" + m->option + "): " +
+               (m->diverged ? "diverged at " + format_number(m->diverged_at_s) + " s"
+                            : "peak in hover " + format_number(m->peak_wdot_hover) + " rad/s^2") +
+               ". ";
+  }
+  writer.write_csv(fig.stem + ".csv", data);
+  fig.caption = caption + "Values floored at 1e-6 rad/s^2 for the log scale.";
+  writer.figure(fig);
+}
+
+void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
+  const simulation::RunsFile file = simulation::read_runs_file(path);
+  if (file.shard.count != 1) {
+    throw InputError(path, 2, "shard", "is one shard of a campaign: merge the shards with 'aerobat montecarlo-merge' first",
+                     std::to_string(file.shard.index) + "/" + std::to_string(file.shard.count));
+  }
+  const simulation::MonteCarloSpec spec = simulation::spec_from_campaign_line(file.campaign_line, path);
+  const simulation::MonteCarloSummary s = simulation::summarise(file.runs, spec);
+  const std::string name = fs::path(path).stem().string();
+  const std::string stem = "montecarlo_" + stem_of(name);
+  const std::string scenario = file.campaign_line.substr(file.campaign_line.find("scenario=") + 9,
+                                                         file.campaign_line.find(';') - file.campaign_line.find("scenario=") - 9);
+  writer.heading(3, "Campaign " + name + " (" + scenario + ")");
+  char text[1024];
+  std::snprintf(text, sizeof text,
+                "%zu runs, seed %llu. Initial errors up to %s m in position, %s m/s in velocity and %s deg in "
+                "attitude (uniform direction, uniform magnitude); plant k constants within +-%s %%, mass within "
+                "+-%s %%, inertia within +-%s %%; estimator noise %s m, %s m/s, %s deg, %s rad/s (1 sigma). "
+                "Success: no divergence and the position error stays below %s m after the transient. "
+                "**%zu of %zu succeeded (%.1f %%, 95 %% Wilson interval %.1f-%.1f %%); %zu diverged.**",
+                s.runs, static_cast<unsigned long long>(spec.seed), format_number(spec.max_position_error_m).c_str(),
+                format_number(spec.max_velocity_error_mps).c_str(),
+                format_number(spec.max_attitude_error_rad * 180.0 / 3.14159265358979323846).c_str(),
+                format_number(100 * spec.k_fraction).c_str(), format_number(100 * spec.mass_fraction).c_str(),
+                format_number(100 * spec.inertia_fraction).c_str(), format_number(spec.noise.position_m).c_str(),
+                format_number(spec.noise.velocity_mps).c_str(),
+                format_number(spec.noise.attitude_rad * 180.0 / 3.14159265358979323846).c_str(),
+                format_number(spec.noise.rate_radps).c_str(), format_number(spec.success_position_error_m).c_str(),
+                s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower, 100 * s.wilson_upper, s.diverged);
+  writer.paragraph(text);
+
+  CsvTable bins({"error_kind", "bin_lower", "bin_upper", "unit", "runs", "successes", "success_rate",
+                 "wilson_lower", "wilson_upper"});
+  CsvTable plot({"kind_id", "bin_centre_fraction", "success_rate", "wilson_lower", "wilson_upper"});
+  const struct {
+    const char* kind;
+    const std::vector<simulation::SuccessBin>* bins;
+    double max, scale;
+    const char* unit;
+  } kinds[] = {{"position", &s.by_position, spec.max_position_error_m, 1.0, "m"},
+               {"velocity", &s.by_velocity, spec.max_velocity_error_mps, 1.0, "m/s"},
+               {"attitude", &s.by_attitude, spec.max_attitude_error_rad, 180.0 / 3.14159265358979323846, "deg"},
+               {"combined", &s.by_combined, 1.0, 1.0, "fraction"}};
+  int id = 0;
+  for (const auto& k : kinds) {
+    ++id;
+    if (!(k.max > 0.0)) continue;
+    for (const simulation::SuccessBin& b : *k.bins) {
+      bins.add_row({k.kind, b.lower * k.scale, b.upper * k.scale, k.unit, static_cast<long>(b.runs),
+                    static_cast<long>(b.successes), b.rate, b.wilson_lower, b.wilson_upper});
+      plot.add_row({id, 0.5 * (b.lower + b.upper) / k.max, b.rate, b.wilson_lower, b.wilson_upper});
+    }
+  }
+  writer.table({stem + "_bins", "Success against initial-error magnitude (" + name + ")",
+                "The domain-of-attraction estimate: each kind of initial error binned on its own (the others "
+                "are drawn independently); 'combined' bins the largest of the three as a fraction of its maximum.",
+                bins});
+  writer.write_csv(stem + "_success.csv", plot);
+  FigureSpec fig;
+  fig.stem = stem + "_success";
+  fig.title = "Success rate against initial error (" + name + ")";
+  fig.x_label = "initial error, fraction of the campaign's maximum";
+  fig.y_label = "success rate (95 % Wilson interval)";
+  fig.key = "bottom left";
+  fig.y_range = {true, 0.0, 1.05};
+  fig.x_range = {true, 0.0, 1.0};
+  std::string body = "plot ";
+  const char* names[] = {"position", "velocity", "attitude", "combined (largest)"};
+  bool first = true;
+  for (int k = 1; k <= 4; ++k) {
+    if (!(kinds[k - 1].max > 0.0)) continue;
+    char part[256];
+    std::snprintf(part, sizeof part,
+                  "%s'%s_success.csv' every ::1 using ($1==%d?$2:1/0):3:4:5 with yerrorlines pt 7 title '%s'",
+                  first ? "" : ", \\\n     ", stem.c_str(), k, names[k - 1]);
+    body += part;
+    first = false;
+  }
+  fig.raw_body = "set datafile separator ','\n" + body + "\n";
+  fig.data_files = {stem + "_success.csv"};
+  writer.figure(fig);
+
+  // Scatter of the initial errors, succeeded against failed: where the domain of attraction ends.
+  CsvTable scatter({"success", "position_error_m", "velocity_error_mps", "attitude_error_deg"});
+  for (const simulation::MonteCarloRun& r : file.runs) {
+    scatter.add_row({r.success ? 1 : 0, r.position_error_m.norm(), r.velocity_error_mps.norm(),
+                     r.attitude_error_rad.norm() * 180.0 / 3.14159265358979323846});
+  }
+  writer.write_csv(stem + "_runs.csv", scatter);
+  FigureSpec sc;
+  sc.stem = stem + "_scatter";
+  sc.title = "Initial errors of every run (" + name + ")";
+  sc.x_label = "initial velocity error (m/s)";
+  sc.y_label = "initial attitude error (deg)";
+  sc.key = "outside right";
+  for (int ok = 1; ok >= 0; --ok) {
+    Series p;
+    p.csv_file = stem + "_runs.csv";
+    p.x_column = "velocity_error_mps";
+    p.y_column = "attitude_error_deg";
+    p.where_column = "success";
+    p.where_equals = ok;
+    p.style = PlotStyle::kPoints;
+    p.style_extra = ok ? "pt 7 ps 0.5 lc rgb '#2ca02c'" : "pt 2 ps 0.8 lc rgb '#d62728'";
+    p.label = ok ? "succeeded" : "failed";
+    sc.series.push_back(p);
+  }
+  sc.caption = "Each run's initial velocity and attitude errors, marked by outcome (the position error, drawn "
+               "independently, is in the CSV).";
+  writer.figure(sc);
+}
+
+}  // namespace
+
 void add_closed_loop_sections(const ClosedLoopInputs& inputs, ReportWriter& writer) {
-  if (inputs.compare_dir.empty() && inputs.montecarlo_dir.empty()) return;
-  writer.heading(2, "Closed loop");
-  writer.paragraph("The closed-loop sections (trajectories, hover angular acceleration, error histories, fidelity "
-                   "table, Monte Carlo) are not written yet.");
+  if (!inputs.compare_dir.empty()) {
+    const std::string metrics_path = inputs.compare_dir + "/metrics.csv";
+    const std::vector<Metric> metrics = read_metrics(metrics_path);
+    writer.heading(2, "Model fidelity in closed loop");
+    writer.paragraph("What the simple model's idealisation costs a controller designed on it: the same controller, "
+                     "gains and trajectories, flown on plants of increasing fidelity. Source: `aerobat compare` "
+                     "(its metrics.csv and logs/).");
+    add_fidelity_tables(metrics, writer);
+    const std::string logs = inputs.compare_dir + "/logs";
+    if (fs::is_directory(logs)) {
+      writer.heading(3, "Trajectories");
+      add_trajectories(metrics, logs, writer);
+      writer.heading(3, "Angular acceleration in hover");
+      add_hover_angular_acceleration(metrics, logs, writer);
+      writer.heading(3, "Error histories");
+      add_error_histories(metrics, logs, writer);
+    } else {
+      writer.paragraph("(The comparison was run with --no-logs: no figures.)");
+    }
+  }
+  if (!inputs.montecarlo_dir.empty()) {
+    std::vector<std::string> files;
+    if (!fs::is_directory(inputs.montecarlo_dir)) {
+      throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "not a directory of Monte Carlo runs files");
+    }
+    for (const auto& entry : fs::directory_iterator(inputs.montecarlo_dir)) {
+      if (entry.path().extension() == ".csv") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "holds no runs files (*.csv)");
+    writer.heading(2, "Monte Carlo robustness");
+    writer.paragraph("Random initial errors, plant-parameter errors and sensor noise around a scenario, flown by the "
+                     "nominal controller. Source: `aerobat montecarlo` runs files (one campaign each).");
+    for (const std::string& f : files) add_monte_carlo_campaign(f, writer);
+  }
 }
 
 }  // namespace aerobat::report

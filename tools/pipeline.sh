@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The Nexus pipeline, in the order data flows: fit -> sweeps -> trims and the open-loop fidelity map ->
+# the thesis's simulations and their replays -> the closed-loop comparison -> Monte Carlo -> report.
+# Used by tools/main.sh (out/nexus, reports/nexus) and by the report regression test (a scratch folder).
+#
+#   bash tools/pipeline.sh CLI OUT_DIR REPORT_DIR
+#
+# Relative paths are taken from the repository root (the script runs there), so that the report's provenance block
+# shows commands a reader can paste.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+if [ $# -ne 3 ]; then echo "usage: pipeline.sh CLI OUT_DIR REPORT_DIR" >&2; exit 2; fi
+cli="$1"
+out="$2"
+report="$3"
+cd "$AEROBAT_ROOT"
+mkdir -p "$out" "$out/montecarlo" "$out/replays"
+planform=planforms/nexus.yaml
+scenarios=data/scenarios
+
+step() { echo "== $*"; }
+
+step "fit and sweeps"
+"$cli" fit "$planform" -o "$out/coefficients.yaml"
+"$cli" sweep "$planform" --alpha 0:90:1 -o "$out/sweep.csv"
+"$cli" sweep "$planform" --alpha 0:90:10 --stations -o "$out/stations.csv"
+
+step "trims and the open-loop fidelity map"
+"$cli" trim "$planform" --coefficients "$out/coefficients.yaml" --speed 0:12:0.5 -o "$out/trim.csv"
+"$cli" forces "$planform" --coefficients "$out/coefficients.yaml" -o "$out/forces.csv"
+
+step "the thesis's simulations and their replays"
+for scenario in helix_coordinated hover_to_hover_beta four_point_hover_beta; do
+  "$cli" simulate "$scenarios/$scenario.yaml" -o "$out/$scenario.csv"
+done
+# The coordinated rule cannot hold a hover (the thesis's fig. 5-6 finding): this run diverges, and
+# 'simulate' says so with exit status 1, which is the expected result here.
+status=0
+"$cli" simulate "$scenarios/hover_to_hover_coordinated.yaml" -o "$out/hover_to_hover_coordinated.csv" || status=$?
+if [ "$status" -ne 1 ]; then echo "pipeline: hover_to_hover_coordinated: unexpected exit status $status" >&2; exit 1; fi
+for scenario in helix_coordinated hover_to_hover_beta four_point_hover_beta hover_to_hover_coordinated; do
+  "$cli" view "$out/$scenario.csv" --planform "$planform" -o "$out/replays/$scenario.html"
+done
+
+step "closed-loop comparison: 3 scenarios x 2 look-up rules x 4 plants x 4 options"
+"$cli" compare "$scenarios/helix_coordinated.yaml" "$scenarios/hover_to_hover_beta.yaml" \
+  "$scenarios/four_point_hover_beta.yaml" --lookup coordinated,beta_coordinated \
+  --option nominal,saturation,noise,feedforward -o "$out/compare"
+
+step "Monte Carlo: 200 runs of 20 s of the four-point hover"
+"$cli" montecarlo "$scenarios/four_point_hover_beta.yaml" -n 200 --seed 1 --duration-s 20 \
+  --position-error-m 2 --velocity-error-mps 2 --attitude-error-deg 60 -o "$out/montecarlo/four_point_hover.csv"
+
+step "report"
+"$cli" report --planform "$planform" --coefficients "$out/coefficients.yaml" --forces "$out/forces.csv" \
+  --compare "$out/compare" --montecarlo "$out/montecarlo" --name nexus -o "$report"
