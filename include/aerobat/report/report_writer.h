@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aerobat::report {
@@ -34,6 +35,8 @@ struct Cell {
   Cell(double value) : text(format_number(value)) {}  // NOLINT: implicit on purpose
   Cell(int value) : text(std::to_string(value)) {}    // NOLINT
   Cell(long value) : text(std::to_string(value)) {}   // NOLINT
+  Cell(unsigned value) : text(std::to_string(value)) {}       // NOLINT
+  Cell(unsigned long value) : text(std::to_string(value)) {}  // NOLINT (std::size_t on LP64)
   Cell(std::string value) : text(std::move(value)) {} // NOLINT
   Cell(const char* value) : text(value) {}            // NOLINT
 };
