@@ -123,6 +123,44 @@ TEST(Compare, UnknownOptionAndPlantNamesAreRejectedByName) {
   }
 }
 
+/// The first data row of a run's log: the state at t = 0.
+std::vector<double> first_logged_state(const Scenario& sc) {
+  std::ostringstream log;
+  Scenario one_step = sc;
+  one_step.options.duration_s = sc.options.dt_s;
+  run_scenario(one_step, &log);
+  std::istringstream in(log.str());
+  std::string line;
+  std::getline(in, line);  // provenance
+  std::getline(in, line);  // header
+  std::getline(in, line);
+  std::vector<double> v;
+  for (const std::string& cell : split(line)) v.push_back(std::stod(cell));
+  return v;
+}
+
+TEST(ClosedLoop, InitialVelocityAndAttitudeErrorsAreAppliedAtTheFirstStep) {
+  constexpr double kTolerance = 1e-9;
+  const std::string base = "scenario: offsets\nplanform: " + source_path("planforms/nexus.yaml") +
+                           "\ntrajectory: {type: four_point_hover, first_m: [0, 0, -5], side_m: 4.0}\n";
+  const Scenario nominal = parse_scenario(base, "a.yaml");
+  const Scenario offset = parse_scenario(
+      base + "simulation: {initial_velocity_mps: [0.3, -0.2, 0.1], initial_attitude_deg: [0, 10, 0]}\n", "b.yaml");
+  const std::vector<double> a = first_logged_state(nominal), b = first_logged_state(offset);
+  const Eigen::Quaterniond qa(a[4], a[5], a[6], a[7]), qb(b[4], b[5], b[6], b[7]);
+  EXPECT_NEAR(qa.angularDistance(qb), testing::deg(10.0), kTolerance);
+  const Eigen::Vector3d va_I = qa * Eigen::Vector3d(a[8], a[9], a[10]), vb_I = qb * Eigen::Vector3d(b[8], b[9], b[10]);
+  EXPECT_NEAR((vb_I - va_I - Eigen::Vector3d(0.3, -0.2, 0.1)).norm(), 0.0, kTolerance);
+}
+
+TEST(ClosedLoop, AnInitialRateBeyondTheBlowUpBoundIsReportedAsAnAttitudeBlowUp) {
+  Scenario sc = short_hover();
+  sc.options.divergence_rate_radps = 1e-6;  // the hover's own rates exceed this at once
+  const RunSummary s = run_scenario(sc, nullptr);
+  ASSERT_TRUE(s.result.diverged);
+  EXPECT_NE(s.result.reason.find("attitude blow-up: body rate"), std::string::npos) << s.result.reason;
+}
+
 MonteCarloSpec small_spec() {
   MonteCarloSpec spec;
   spec.runs = 7;
