@@ -258,10 +258,6 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   }
   if (o.max_frames < 2) throw InputError("", 0, "max_frames", "must be >= 2", std::to_string(o.max_frames));
   if (o.strip_bins < 10) throw InputError("", 0, "strip_bins", "must be >= 10", std::to_string(o.strip_bins));
-  if (!planform.mass) {
-    throw InputError(planform.source_file, 0, "mass_properties",
-                     "the replay needs the planform's mass properties (CG for the drawing, mass for the net force)");
-  }
 
   // The page's files first: a missing three.js is reported before the log is read.
   const std::string dir = viewer_directory(o);
@@ -281,6 +277,10 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
                      "the log was recorded for '" + log.aircraft + "', not for the planform '" + planform.name + "' (" +
                          planform.source_file + ", fingerprint " + hex64(planform.fingerprint()) + ")",
                      hex64(*log.planform_fingerprint));
+  }
+  if (!planform.mass) {
+    throw InputError(planform.source_file, 0, "mass_properties",
+                     "the replay needs the planform's mass properties (CG for the drawing, mass for the net force)");
   }
   const auto extra = read_replay_columns(log_text, log_path);
   AEROBAT_ASSERT(extra.size() == log.size(), "the replay's column reader saw " << extra.size()

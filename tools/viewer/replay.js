@@ -92,7 +92,9 @@ function plateMeshes(ghost) {
     const back = horizontal ? 0xf0a030 : 0x30b050;   // top orange / starboard green
     for (const [side, colour] of [[THREE.FrontSide, front], [THREE.BackSide, back]]) {
       const material = ghost
-        ? new THREE.MeshLambertMaterial({ color: 0x8fd3ff, transparent: true, opacity: 0.28, side, depthWrite: false })
+        // Pushed slightly behind in depth: where the attitudes agree the airplane hides the ghost.
+        ? new THREE.MeshLambertMaterial({ color: 0x8fd3ff, transparent: true, opacity: 0.28, side, depthWrite: false,
+          polygonOffset: true, polygonOffsetFactor: 2, polygonOffsetUnits: 4 })
         : new THREE.MeshLambertMaterial({ color: colour, side });
       group.add(new THREE.Mesh(geometry, material));
     }
@@ -141,7 +143,23 @@ const refPoint = new THREE.Mesh(new THREE.SphereGeometry(0.05, 16, 12), new THRE
 scene.add(refPath, trail, refPoint);
 
 // ---- arrows at the CG (inertial vectors) and the projected wing axis ------------------------------------
-const ARROW_M_PER = { velocity: 0.25, accel: 0.1, force: 0.5 };  // m per m/s, per m/s^2, per N (legend)
+// Arrow scales: the 95th percentile of each magnitude over the log is drawn about 1 m long, rounded to
+// a 1-2-5 step; the legend states each scale.
+function niceScale(key, factor) {
+  const a = F[key], mags = [];
+  for (let i = 0; i < N; ++i) mags.push(factor * Math.hypot(a[3 * i], a[3 * i + 1], a[3 * i + 2]));
+  mags.sort((x, y) => x - y);
+  const p95 = Math.max(mags[Math.floor(0.95 * (N - 1))], 1e-6);
+  const e = Math.pow(10, Math.floor(Math.log10(p95))), m = p95 / e;
+  const unitPerMetre = (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * e;  // quantity per metre of arrow
+  return 1 / unitPerMetre;
+}
+const ARROW_M_PER = { velocity: niceScale('v_I_mps', 1), accel: niceScale('a_I_mps2', 1),
+  force: niceScale('a_I_mps2', D.meta.mass_kg) };  // m per m/s, per m/s^2, per N
+const perMetre = (k) => +(1 / ARROW_M_PER[k]).toPrecision(3);
+$('scale-velocity').textContent = `1 m = ${perMetre('velocity')} m/s`;
+$('scale-accel').textContent = `1 m = ${perMetre('accel')} m/s\u00b2`;
+$('scale-force').textContent = `1 m = ${perMetre('force')} N`;
 function arrow(colour) {
   const a = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, colour, 0.08, 0.04);
   scene.add(a);
@@ -222,15 +240,16 @@ function apply() {
   trail.visible = show('show-trail');
   bodyAxes.visible = show('show-axes');
 
-  // Projected wing axis: y_B in NED, horizontal part; beta is its heading, R3(beta) e_y = (-sin b, cos b, 0).
+  // Projected wing axis: y_B in NED, horizontal part. beta is its heading (from north towards east,
+  // docs/control.md sec. 8.2): the direction (cos beta, sin beta, 0) in NED.
   const q_IB = airplane.quaternion.clone().premultiply(Q_NED_THREE);
   const y_I = new THREE.Vector3(0, 1, 0).applyQuaternion(q_IB);
-  const beta = Math.atan2(-y_I.x, y_I.y), betaRef = scalarAt('ref_beta_rad', i, f);
+  const beta = Math.atan2(y_I.y, y_I.x), betaRef = scalarAt('ref_beta_rad', i, f);
   const wingOn = show('show-wing');
   wingLine.visible = betaLine.visible = wingOn;
   if (wingOn) {
     for (const [line, b] of [[wingLine, beta], [betaLine, betaRef]]) {
-      const dx = -Math.sin(b) * WING_HALF_LENGTH_M, dy = Math.cos(b) * WING_HALF_LENGTH_M;
+      const dx = Math.cos(b) * WING_HALF_LENGTH_M, dy = Math.sin(b) * WING_HALF_LENGTH_M;
       line.geometry.setFromPoints([nedToThree(p.x - dx, p.y - dy, p.z), nedToThree(p.x + dx, p.y + dy, p.z)]);
     }
   }
@@ -276,7 +295,8 @@ function drawStrip() {
   const x = (t) => STRIP_LEFT_PX + (w - STRIP_LEFT_PX - STRIP_RIGHT_PX) * (t - T0) / Math.max(T1 - T0, 1e-9);
   const rows = [['position error', 'm', S.err_min_m, S.err_max_m, ERR_MAX, '#f5d142'],
     ['|angular accel.|', 'rad/s\u00b2', S.wdot_min_radps2, S.wdot_max_radps2, WDOT_MAX, '#e455c8']];
-  const rowH = h / 2;
+  const AXIS_PX = 12;  // time labels below the two rows
+  const rowH = (h - AXIS_PX) / 2;
   g.font = '11px system-ui, sans-serif';
   rows.forEach(([name, unit, lo, hi, max, colour], k) => {
     const top = k * rowH + 4, bottom = (k + 1) * rowH - 4;
@@ -297,7 +317,7 @@ function drawStrip() {
   });
   const xc = x(state.t);
   g.strokeStyle = '#ffffff';
-  g.beginPath(); g.moveTo(xc + 0.5, 0); g.lineTo(xc + 0.5, h); g.stroke();
+  g.beginPath(); g.moveTo(xc + 0.5, 0); g.lineTo(xc + 0.5, h - AXIS_PX); g.stroke();
   g.fillStyle = '#9aa4b0';
   g.fillText(`${fmt(T0, 1)} s`, STRIP_LEFT_PX, h - 1);
   const endLabel = `${fmt(T1, 1)} s`;
@@ -360,6 +380,12 @@ const hash = new URLSearchParams(location.hash.replace(/^#/, ''));
 const hashT = parseFloat(hash.get('t'));
 if (hash.has('speed')) { state.speed = parseFloat(hash.get('speed')) || 1; $('speed').value = String(state.speed); }
 const startFollow = hash.get('camera') !== 'fixed';
+for (const [key, on] of [['show', true], ['hide', false]]) {  // e.g. show=velocity,wing&hide=trail
+  for (const name of (hash.get(key) || '').split(',').filter(Boolean)) {
+    const box = $('show-' + name);
+    if (box) box.checked = on;
+  }
+}
 setHelp(hash.get('help') !== '0' && !hash.has('t'));
 
 // ---- main loop --------------------------------------------------------------------------------------------------

@@ -7,6 +7,7 @@
 //
 //   node tools/viewer/screenshot.mjs PAGE.html --t 12.5 --out shot.png [--camera follow|fixed]
 //        [--width 1280 --height 800] [--chromium /usr/bin/chromium] [--timeout-s 60]
+//        [--show velocity,accel,force,wing] [--hide ghost,path,trail,axes] [--help-overlay]
 //
 // Exit codes: 0 ok, 1 the page did not load (message on stderr), 2 usage or no browser.
 import fs from 'node:fs';
@@ -33,6 +34,8 @@ for (let k = 0; k < args.length; ++k) {
   else if (a === '--chromium') opt.chromium = next();
   else if (a === '--timeout-s') opt.timeoutS = parseFloat(next());
   else if (a === '--help-overlay') opt.help = '1';
+  else if (a === '--show') opt.show = next();
+  else if (a === '--hide') opt.hide = next();
   else if (a.startsWith('--')) die(2, `unknown option ${a}`);
   else page = a;
 }
@@ -76,6 +79,8 @@ try {
   if (opt.t !== null) hash.set('t', String(opt.t));
   hash.set('camera', opt.camera);
   hash.set('help', opt.help);
+  if (opt.show) hash.set('show', opt.show);
+  if (opt.hide) hash.set('hide', opt.hide);
   const url = pathToFileURL(path.resolve(page)).href + '#' + hash.toString();
   const start = Date.now();
   await tab.goto(url, { waitUntil: 'load', timeout: opt.timeoutS * 1000 });
