@@ -59,10 +59,9 @@ for (let i = 0; i < N; ++i) {
   box.expandByPoint(nedToThree(F.p_I_m[3 * i], F.p_I_m[3 * i + 1], F.p_I_m[3 * i + 2], tmp));
   box.expandByPoint(nedToThree(F.ref_p_I_m[3 * i], F.ref_p_I_m[3 * i + 1], F.ref_p_I_m[3 * i + 2], tmp));
 }
-box.expandByPoint(new THREE.Vector3(0, 0, 0));
 const centre = box.getCenter(new THREE.Vector3());
 const size = box.getSize(new THREE.Vector3());
-const radius = Math.max(2, 0.5 * size.length());
+const radius = Math.max(1.5, 0.5 * size.length());
 
 // Ground: the plane z_I = 0 with 1 m squares, and north/up/east axes at the origin.
 const gridCells = Math.min(400, 2 * Math.ceil(Math.max(Math.abs(box.min.x), Math.abs(box.max.x),
@@ -140,16 +139,18 @@ function pathLine(key, colour) {
 const refPath = pathLine('ref_p_I_m', 0xf5d142);
 const trail = pathLine('p_I_m', 0x9a9a9a);
 const refPoint = new THREE.Mesh(new THREE.SphereGeometry(0.05, 16, 12), new THREE.MeshBasicMaterial({ color: 0xf5d142 }));
-scene.add(refPath, trail, refPoint);
+refPath.renderOrder = 1;  // drawn after the flown path, so it shows where the two coincide
+scene.add(trail, refPath, refPoint);
 
 // ---- arrows at the CG (inertial vectors) and the projected wing axis ------------------------------------
 // Arrow scales: the 95th percentile of each magnitude over the log is drawn about 1 m long, rounded to
-// a 1-2-5 step; the legend states each scale.
+// a 1-2-5 step, and never finer than 1 m per 0.5 m/s or 0.5 m/s^2 (a hover would magnify noise); the
+// legend states each scale.
 function niceScale(key, factor) {
   const a = F[key], mags = [];
   for (let i = 0; i < N; ++i) mags.push(factor * Math.hypot(a[3 * i], a[3 * i + 1], a[3 * i + 2]));
   mags.sort((x, y) => x - y);
-  const p95 = Math.max(mags[Math.floor(0.95 * (N - 1))], 1e-6);
+  const p95 = Math.max(mags[Math.floor(0.95 * (N - 1))], factor * 0.5);
   const e = Math.pow(10, Math.floor(Math.log10(p95))), m = p95 / e;
   const unitPerMetre = (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * e;  // quantity per metre of arrow
   return 1 / unitPerMetre;
@@ -340,9 +341,10 @@ function setPlaying(on) {
   lastWall = performance.now();
 }
 function setFollow(on) { state.follow = on; $('camera').value = on ? 'follow' : 'fixed'; if (!on) frameAll(); apply(); }
-function frameAll() {
+function frameAll() {  // the whole flight in view, seen from the south-east and above
+  const distance = 1.1 * radius / Math.sin(0.5 * camera.fov * Math.PI / 180);
   controls.target.copy(centre);
-  camera.position.copy(centre).add(new THREE.Vector3(-1.1 * radius, 0.9 * radius, 1.3 * radius));
+  camera.position.copy(centre).add(new THREE.Vector3(-1.0, 0.8, 1.1).normalize().multiplyScalar(distance));
 }
 function setHelp(on) { $('help').hidden = !on; }
 
