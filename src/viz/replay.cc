@@ -318,7 +318,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   // display step either side (one-sided at the ends), which also smooths a noisy sensor log.
   std::string t, p, q, v, a, ref, qd, beta, err, att, wdot, thrust;
   {
-    JsonArray t_a(t, "%.4f"), p_a(p, "%.4f"), q_a(q, "%.7f"), v_a(v, "%.4g"), a_a(a, "%.4g"), ref_a(ref, "%.4f"),
+    JsonArray t_a(t, "%.6f"), p_a(p, "%.4f"), q_a(q, "%.7f"), v_a(v, "%.4g"), a_a(a, "%.4g"), ref_a(ref, "%.4f"),
         qd_a(qd, "%.7f"), beta_a(beta, "%.5f"), err_a(err, "%.4g"), att_a(att, "%.4g"), wdot_a(wdot, "%.4g"),
         thrust_a(thrust, "%.4g");
     for (const std::size_t i : frames.row) {
@@ -354,7 +354,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   const std::size_t bins = std::min(o.strip_bins, n);
   std::string st, e_lo, e_hi, w_lo, w_hi;
   {
-    JsonArray st_a(st, "%.4f"), e_lo_a(e_lo, "%.4g"), e_hi_a(e_hi, "%.4g"), w_lo_a(w_lo, "%.4g"), w_hi_a(w_hi, "%.4g");
+    JsonArray st_a(st, "%.6f"), e_lo_a(e_lo, "%.4g"), e_hi_a(e_hi, "%.4g"), w_lo_a(w_lo, "%.4g"), w_hi_a(w_hi, "%.4g");
     for (std::size_t b = 0; b < bins; ++b) {
       const std::size_t begin = b * n / bins, end = std::max(begin + 1, (b + 1) * n / bins);
       double e_min = extra[begin][8], e_max = e_min, w_min = extra[begin][10], w_max = w_min;
