@@ -9,3 +9,8 @@ target_compile_definitions(aerobat_tests PRIVATE
   AEROBAT_CLI_PATH="$<TARGET_FILE:aerobat_cli>")
 add_dependencies(aerobat_tests aerobat_cli)
 gtest_discover_tests(aerobat_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+# The committed report's regression test reruns the whole pipeline: in the Release build only (under
+# the sanitizers it would take many minutes and test nothing the other tests do not).
+if(AEROBAT_SANITIZE)
+  target_compile_definitions(aerobat_tests PRIVATE AEROBAT_SANITIZE_BUILD=1)
+endif()

@@ -48,9 +48,15 @@ step "closed-loop comparison: 3 scenarios x 2 look-up rules x 4 plants x 4 optio
   "$scenarios/four_point_hover_beta.yaml" --lookup coordinated,beta_coordinated \
   --option nominal,saturation,noise,feedforward -o "$out/compare"
 
-step "Monte Carlo: 200 runs of 20 s of the four-point hover"
+step "Monte Carlo: two campaigns of 200 runs of 20 s of the four-point hover"
+# Robustness: moderate initial errors with plant-parameter errors and sensor noise (the defaults).
 "$cli" montecarlo "$scenarios/four_point_hover_beta.yaml" -n 200 --seed 1 --duration-s 20 \
-  --position-error-m 2 --velocity-error-mps 2 --attitude-error-deg 60 -o "$out/montecarlo/four_point_hover.csv"
+  -o "$out/montecarlo/robustness.csv"
+# Domain of attraction: large initial errors only, on the nominal plant with a perfect estimator.
+"$cli" montecarlo "$scenarios/four_point_hover_beta.yaml" -n 200 --seed 2 --duration-s 20 \
+  --position-error-m 3 --velocity-error-mps 3 --attitude-error-deg 90 \
+  --k-error-percent 0 --mass-error-percent 0 --inertia-error-percent 0 --no-noise \
+  -o "$out/montecarlo/domain_of_attraction.csv"
 
 step "report"
 "$cli" report --planform "$planform" --coefficients "$out/coefficients.yaml" --forces "$out/forces.csv" \

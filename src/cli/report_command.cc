@@ -79,7 +79,7 @@ void add_report_command(CLI::App& app, ReportArgs& a) {
   cmd->add_option("--coefficients", a.coefficients, "coefficients file to compare with the report's own fit");
   cmd->add_option("--forces", a.forces, "CSV of `aerobat forces`: the open-loop fidelity map section");
   cmd->add_option("--compare", a.compare, "output directory of `aerobat compare`: closed-loop sections");
-  cmd->add_option("--montecarlo", a.montecarlo, "output directory of `aerobat montecarlo`: Monte Carlo section");
+  cmd->add_option("--montecarlo", a.montecarlo, "directory of `aerobat montecarlo` runs files (*.csv, one campaign each): Monte Carlo section");
   cmd->add_option("--planforms-dir", a.planforms_dir,
                   "where rectangular_ar{4,6,8,10}.yaml and elliptic_ar8.yaml are (default: the planform's directory)");
   cmd->add_option("--alpha-step-deg", a.alpha_step_deg, "sweep step of the aerodynamic sections in deg (divides 90)")
@@ -111,6 +111,16 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
                    display_path(a.planform) + "`, fingerprint " + hex16(planform.fingerprint()) + ")\n" +
                    "- contents and methods: docs/report.md\n\nRegenerate (from the repository root, after building):");
   writer.code_block(regeneration_commands(a, output, name));
+  report::ClosedLoopInputs closed_loop;
+  closed_loop.compare_dir = a.compare;
+  closed_loop.montecarlo_dir = a.montecarlo;
+  closed_loop.planform_path = a.planform;
+  if (!a.compare.empty() || !a.montecarlo.empty()) {
+    writer.paragraph("The comparison and Monte Carlo inputs come from `aerobat compare` and `aerobat montecarlo` "
+                     "(docs/campaigns.md); for the bundled Nexus, `bash tools/main.sh` runs every step, listed in "
+                     "`tools/pipeline.sh`.");
+  }
+  report::add_closed_loop_summary(closed_loop, writer);
 
   const report::PlanformAero aero = report::compute_planform_aero(planform, options);
   report::add_lift_curve_section(planform, aero, writer);
@@ -121,9 +131,6 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
     report::add_coefficients_section(planform, aero, a.coefficients, display_path(a.coefficients), writer);
   }
   if (!a.forces.empty()) report::add_fidelity_map_section(a.forces, display_path(a.forces), writer);
-  report::ClosedLoopInputs closed_loop;
-  closed_loop.compare_dir = a.compare;
-  closed_loop.montecarlo_dir = a.montecarlo;
   report::add_closed_loop_sections(closed_loop, writer);
   writer.commit();
 

@@ -14,7 +14,9 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/geometry/planform.h"
 #include "aerobat/simulation/monte_carlo.h"
+#include "aerobat/viz/replay.h"
 
 namespace aerobat::report {
 
@@ -517,7 +519,114 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
   writer.figure(sc);
 }
 
+/// Browser replays (aerobat view) of the thesis's scenarios from the comparison's logs, written into
+/// the report's replays/ folder and linked from the index.
+void add_replays(const std::vector<Metric>& metrics, const std::string& logs, const std::string& planform_path,
+                 ReportWriter& writer) {
+  struct Pick {
+    const char *trajectory, *lookup, *plant, *option, *why;
+  };
+  const Pick picks[] = {
+      {"helix", "coordinated", "simple", "nominal", "the helix in coordinated flight (thesis fig. 5-4)"},
+      {"hover_to_hover", "beta_coordinated", "simple", "nominal", "hover to hover, beta-coordinated (fig. 5-5)"},
+      {"hover_to_hover", "coordinated", "simple", "saturation",
+       "hover to hover, coordinated: held only with the actuators clamped (fig. 5-6's rule)"},
+      {"four_point_hover", "beta_coordinated", "simple", "nominal", "the four-point hover (fig. 6-2)"},
+      {"four_point_hover", "beta_coordinated", "finite_section", "nominal",
+       "the four-point hover on the finite-section plant, up to its divergence"}};
+  const geometry::Planform planform = geometry::load_planform(planform_path);
+  fs::create_directories(fs::path(writer.partial_dir()) / "replays");
+  std::string list;
+  for (const Pick& p : picks) {
+    const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+      return m.trajectory == p.trajectory && m.lookup == p.lookup && m.plant == p.plant && m.option == p.option;
+    });
+    if (it == metrics.end()) continue;
+    const std::string name = "replays/" + it->label() + ".html";
+    viz::ReplayOptions options;
+    options.title = planform.name + ": " + p.why;
+    const viz::ReplayFrames frames =
+        viz::write_replay(logs + "/" + it->label() + ".csv", planform, writer.partial_dir() + "/" + name, options);
+    list += "- [" + std::string(p.why) + "](" + name + ") (" + std::to_string(frames.row.size()) + " frames" +
+            (it->diverged ? ", diverges at " + format_number(it->diverged_at_s) + " s" : "") + ")\n";
+  }
+  if (list.empty()) return;
+  writer.heading(3, "Replays");
+  writer.paragraph("Self-contained pages (three.js inlined; open them from a clone, no network needed) replaying the "
+                   "comparison's logs: the airplane drawn from its plates, the reference path and point, and a "
+                   "translucent ghost in the desired orientation R_d (docs/viewer.md).\n\n" + list);
+}
+
 }  // namespace
+
+void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& writer) {
+  if (inputs.compare_dir.empty() && inputs.montecarlo_dir.empty()) return;
+  writer.heading(2, "Headline");
+  std::string text;
+  if (!inputs.compare_dir.empty()) {
+    const std::vector<Metric> metrics = read_metrics(inputs.compare_dir + "/metrics.csv");
+    // Per plant and look-up rule, over the nominal runs: which flew (RMS error), which diverged (when).
+    auto g3 = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", v);
+      return std::string(b);
+    };
+    std::vector<std::string> lookups;
+    for (const Metric& m : metrics) add_unique(lookups, m.lookup);
+    for (const std::string& plant : kPlantOrder) {
+      std::string line;
+      for (const std::string& lookup : lookups) {
+        std::string flown, diverged;
+        std::size_t runs = 0, ok = 0;
+        for (const Metric& m : metrics) {
+          if (m.plant != plant || m.lookup != lookup || m.option != "nominal") continue;
+          ++runs;
+          if (m.diverged) {
+            diverged += std::string(diverged.empty() ? "" : ", ") + m.trajectory + " at " + g3(m.diverged_at_s) + " s";
+          } else {
+            ++ok;
+            flown += std::string(flown.empty() ? "" : ", ") + m.trajectory + " " + g3(m.rms_m) + " m";
+          }
+        }
+        if (runs == 0) continue;
+        line += std::string(line.empty() ? "" : "; ") + lookup + " look-up: " + std::to_string(ok) + " of " +
+                std::to_string(runs) + " flown" + (flown.empty() ? "" : " (RMS " + flown + ")") +
+                (diverged.empty() ? "" : ", diverged: " + diverged);
+      }
+      if (!line.empty()) text += "- **" + plant + " plant**, nominal: " + line + ".\n";
+    }
+    std::size_t ff = 0, ff_flown = 0;
+    for (const Metric& m : metrics) {
+      if (m.option == "feedforward" && m.plant == "finite_section_no_omega") {
+        ++ff;
+        ff_flown += !m.diverged;
+      }
+    }
+    if (ff) {
+      text += "- Diagnostic: with the plant's aerodynamic moment fed forward, " + std::to_string(ff_flown) + " of " +
+              std::to_string(ff) + " runs on the finite-section plant without the w x p term are flown.\n";
+    }
+  }
+  if (!inputs.montecarlo_dir.empty() && fs::is_directory(inputs.montecarlo_dir)) {
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(inputs.montecarlo_dir)) {
+      if (entry.path().extension() == ".csv") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (const std::string& f : files) {
+      const simulation::RunsFile file = simulation::read_runs_file(f);
+      const simulation::MonteCarloSummary s =
+          simulation::summarise(file.runs, simulation::spec_from_campaign_line(file.campaign_line, f));
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "- Monte Carlo %s: %zu of %zu runs succeeded (%.1f %%, 95 %% interval %.1f-%.1f %%), %zu diverged.\n",
+                    fs::path(f).stem().string().c_str(), s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower,
+                    100 * s.wilson_upper, s.diverged);
+      text += line;
+    }
+  }
+  writer.paragraph(text + "\nDetails, figures and every number's data are in the sections below.");
+}
 
 void add_closed_loop_sections(const ClosedLoopInputs& inputs, ReportWriter& writer) {
   if (!inputs.compare_dir.empty()) {
@@ -536,6 +645,7 @@ void add_closed_loop_sections(const ClosedLoopInputs& inputs, ReportWriter& writ
       add_hover_angular_acceleration(metrics, logs, writer);
       writer.heading(3, "Error histories");
       add_error_histories(metrics, logs, writer);
+      if (!inputs.planform_path.empty()) add_replays(metrics, logs, inputs.planform_path, writer);
     } else {
       writer.paragraph("(The comparison was run with --no-logs: no figures.)");
     }

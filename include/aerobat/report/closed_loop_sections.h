@@ -13,8 +13,13 @@ namespace aerobat::report {
 /// Where the closed-loop results are. An empty string means "not given": that section is left out.
 struct ClosedLoopInputs {
   std::string compare_dir;     ///< output directory of `aerobat compare` ("" = none)
-  std::string montecarlo_dir;  ///< output directory of `aerobat montecarlo` ("" = none)
+  std::string montecarlo_dir;  ///< a directory of `aerobat montecarlo` runs files (*.csv), one campaign each ("" = none)
+  std::string planform_path;   ///< the planform, for the browser replays of the comparison's logs ("" = no replays)
 };
+
+/// A short headline of the closed-loop results (per plant: runs flown, their RMS errors, when the
+/// others diverged; each Monte Carlo campaign's success rate), for the top of the report.
+void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& writer);
 
 /// Adds the closed-loop sections for the inputs given to `writer` (figures, tables, their CSV data).
 /// Does nothing when both directories are empty strings.
