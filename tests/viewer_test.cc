@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -242,11 +241,33 @@ std::string run_command(const std::string& command, int& exit_code) {
   return output;
 }
 
+// The number after "key": in the script's one-line JSON (keys are unique in it).
 double json_number(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\":(-?[0-9.eE+-]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) ADD_FAILURE() << "no " << key << " in " << json;
-  return m.empty() ? 0.0 : std::stod(m[1]);
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return 0.0;
+  }
+  return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+// The array of numbers after "key":[ ... ].
+std::vector<double> json_numbers(const std::string& json, const std::string& key) {
+  std::vector<double> values;
+  std::size_t at = json.find("\"" + key + "\":[");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return values;
+  }
+  const char* p = json.c_str() + at + key.size() + 4;
+  while (*p && *p != ']') {
+    char* end = nullptr;
+    values.push_back(std::strtod(p, &end));
+    if (end == p) break;
+    p = end;
+    if (*p == ',') ++p;
+  }
+  return values;
 }
 
 TEST_F(ViewTest, BrowserShowsTheLogsAttitudeAtTheRequestedTimeOnANonBlankCanvas) {
@@ -283,9 +304,9 @@ TEST_F(ViewTest, BrowserShowsTheLogsAttitudeAtTheRequestedTimeOnANonBlankCanvas)
   const std::size_t row = static_cast<std::size_t>(std::lround(t_s / 1e-3));
   ASSERT_NEAR(flight.t_s[row], t_s, 1e-9);
   const Eigen::Quaterniond q_log = flight.state[row].q_IB;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(report, m, std::regex("\"q_IB\":\\[([^,]+),([^,]+),([^,]+),([^\\]]+)\\]"))) << report;
-  const Eigen::Vector4d q_page(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]));
+  const std::vector<double> q = json_numbers(report, "q_IB");
+  ASSERT_EQ(q.size(), 4u) << report;
+  const Eigen::Vector4d q_page(q[0], q[1], q[2], q[3]);
   const Eigen::Vector4d q_expected(q_log.w(), q_log.x(), q_log.y(), q_log.z());
   const double sign = q_page.dot(q_expected) < 0 ? -1.0 : 1.0;  // q and -q are one attitude
   EXPECT_LT((sign * q_page - q_expected).cwiseAbs().maxCoeff(), kQuaternionTolerance)
