@@ -187,6 +187,19 @@ std::string stem_of(const std::string& text) {
   return s;
 }
 
+/// One run's curve out of a figure's shared CSV: the rows whose `id_column` equals `id`.
+Series run_series(const std::string& csv, const std::string& x, const std::string& y, const std::string& id_column,
+                  int id, const std::string& label) {
+  Series s;
+  s.csv_file = csv;
+  s.x_column = x;
+  s.y_column = y;
+  s.where_column = id_column;
+  s.where_equals = id;
+  s.label = label;
+  return s;
+}
+
 const std::vector<std::string> kPlantOrder = {"simple", "finite_section", "finite_section_no_omega",
                                               "finite_section_no_wake"};
 
@@ -280,14 +293,8 @@ void add_error_histories(const std::vector<Metric>& metrics, const std::string& 
       ++id;
       const LogSeries log = read_log(logs + "/" + it->label() + ".csv", {"t_s", "err_m"});
       for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-9)});
-      Series s;
-      s.csv_file = fig.stem + ".csv";
-      s.x_column = "t_s";
-      s.y_column = "err_m";
-      s.where_column = "plant_id";
-      s.where_equals = id;
-      s.label = plant + (it->diverged ? " (diverged)" : "");
-      fig.series.push_back(s);
+      fig.series.push_back(
+          run_series(fig.stem + ".csv", "t_s", "err_m", "plant_id", id, plant + (it->diverged ? " (diverged)" : "")));
       caption += plant + ": " + (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s" : "RMS " + format_number(it->rms_m) + " m") + ". ";
     }
     if (fig.series.empty()) continue;
@@ -330,25 +337,15 @@ void add_trajectories(const std::vector<Metric>& metrics, const std::string& log
           read_log(logs + "/" + it->label() + ".csv", {"t_s", "x_m", "y_m", "z_m", "ref_x_m", "ref_y_m", "ref_z_m"});
       for (const auto& r : log.rows) data.add_row({id, r[0], r[1], r[2], -r[3], r[4], r[5], -r[6]});
       if (id == 1) {
-        Series ref;
-        ref.csv_file = fig.stem + ".csv";
-        ref.x_column = "ref_x_m";
-        ref.y_column = "ref_y_m";
+        Series ref = run_series(fig.stem + ".csv", "ref_x_m", "ref_y_m", "plant_id", 1, "reference");
         ref.z_column = "ref_altitude_m";
-        ref.where_column = "plant_id";
-        ref.where_equals = 1;
-        ref.label = "reference";
         ref.style_extra = "lw 2 dt 2 lc rgb '#555555'";
         fig.series.push_back(ref);
       }
-      Series s;
-      s.csv_file = fig.stem + ".csv";
-      s.x_column = "x_m";
-      s.y_column = "y_m";
+      Series s = run_series(fig.stem + ".csv", "x_m", "y_m", "plant_id", id,
+                            plant + " plant" +
+                                (it->diverged ? " (until it diverged at " + format_number(it->diverged_at_s) + " s)" : ""));
       s.z_column = "altitude_m";
-      s.where_column = "plant_id";
-      s.where_equals = id;
-      s.label = plant + " plant" + (it->diverged ? " (until it diverged at " + format_number(it->diverged_at_s) + " s)" : "");
       fig.series.push_back(s);
       caption += plant + " plant: " +
                  (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s"
@@ -387,15 +384,10 @@ void add_hover_angular_acceleration(const std::vector<Metric>& metrics, const st
     ++id;
     const LogSeries log = read_log(logs + "/" + m->label() + ".csv", {"t_s", "wdot_radps2"});
     for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-6)});
-    Series s;
-    s.csv_file = fig.stem + ".csv";
-    s.x_column = "t_s";
-    s.y_column = "wdot_radps2";
-    s.where_column = "run_id";
-    s.where_equals = id;
+    Series s = run_series(fig.stem + ".csv", "t_s", "wdot_radps2", "run_id", id,
+                          m->lookup + ", " + m->option + (m->diverged ? " (diverged)" : ""));
     s.style = PlotStyle::kLinesPoints;
     s.style_extra = "pt 7 ps 0.3";
-    s.label = m->lookup + ", " + m->option + (m->diverged ? " (diverged)" : "");
     fig.series.push_back(s);
     caption += m->lookup + " (" + m->option + "): " +
                (m->diverged ? "diverged at " + format_number(m->diverged_at_s) + " s"
@@ -503,15 +495,10 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
   sc.y_label = "initial attitude error (deg)";
   sc.key = "outside right";
   for (int ok = 1; ok >= 0; --ok) {
-    Series p;
-    p.csv_file = stem + "_runs.csv";
-    p.x_column = "velocity_error_mps";
-    p.y_column = "attitude_error_deg";
-    p.where_column = "success";
-    p.where_equals = ok;
+    Series p = run_series(stem + "_runs.csv", "velocity_error_mps", "attitude_error_deg", "success", ok,
+                          ok ? "succeeded" : "failed");
     p.style = PlotStyle::kPoints;
     p.style_extra = ok ? "pt 7 ps 0.5 lc rgb '#2ca02c'" : "pt 2 ps 0.8 lc rgb '#d62728'";
-    p.label = ok ? "succeeded" : "failed";
     sc.series.push_back(p);
   }
   sc.caption = "Each run's initial velocity and attitude errors, marked by outcome (the position error, drawn "
