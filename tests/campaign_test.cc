@@ -10,6 +10,7 @@
 #include "aerobat/io/files.h"
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/monte_carlo.h"
+#include "../src/cli/progress.h"
 #include "test_support.h"
 
 namespace aerobat::simulation {
@@ -272,6 +273,24 @@ TEST(MonteCarlo, SummaryBinsEveryRunOnceAndSpecRoundTripsThroughTheCampaignLine)
   EXPECT_EQ(back.seed, spec.seed);
   EXPECT_EQ(back.max_attitude_error_rad, spec.max_attitude_error_rad);
   EXPECT_EQ(back.success_position_error_m, spec.success_position_error_m);
+}
+
+TEST(Progress, DrawsABarInPlaceOnATerminalAndPlainLinesEveryTenPercentOtherwise) {
+  std::ostringstream bar, lines;
+  cli::Progress interactive(bar, "montecarlo", true), plain(lines, "montecarlo", false);
+  for (std::size_t done = 1; done <= 40; ++done) {
+    interactive.update(done, 40);
+    plain.update(done, 40);
+  }
+  interactive.finish();
+  plain.finish();
+  const std::string drawn = bar.str(), logged = lines.str();
+  EXPECT_EQ(drawn.front(), '\r');
+  EXPECT_NE(drawn.find("[##############################] 40/40 100%"), std::string::npos) << drawn;
+  EXPECT_EQ(drawn.back(), '\n');
+  EXPECT_EQ(logged.find('\r'), std::string::npos);
+  EXPECT_EQ(std::count(logged.begin(), logged.end(), '\n'), 11) << logged;  // the first run, then 10 %, ... 100 %
+  EXPECT_NE(logged.find("montecarlo: 40/40 runs (100%)"), std::string::npos);
 }
 
 struct CliResult {
