@@ -250,10 +250,13 @@ RunsFile read_runs_file(const std::string& path) {
       if (cells[c].empty() || *end != '\0' || !std::isfinite(v[c])) fail(names[c], "not a finite number", cells[c]);
     }
     MonteCarloRun r;
-    r.index = static_cast<std::size_t>(v[0]);
-    if (v[0] < 0 || static_cast<double>(r.index) != v[0] || r.index >= f.total_runs) {
+    if (!(v[0] >= 0 && v[0] < static_cast<double>(f.total_runs) && std::floor(v[0]) == v[0])) {
       fail("run", "run index must be an integer in [0, " + std::to_string(f.total_runs) + ")", cells[0]);
     }
+    if (!(v[16] >= 0 && v[16] < 2147483648.0 && std::floor(v[16]) == v[16])) {
+      fail("noise_seed", "must be an integer in [0, 2^31)", cells[16]);
+    }
+    r.index = static_cast<std::size_t>(v[0]);
     r.position_error_m = Eigen::Vector3d(v[1], v[2], v[3]);
     r.velocity_error_mps = Eigen::Vector3d(v[4], v[5], v[6]);
     r.attitude_error_rad = Eigen::Vector3d(v[7], v[8], v[9]);
