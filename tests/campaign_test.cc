@@ -7,6 +7,7 @@
 
 #include "aerobat/cli/app.h"
 #include "aerobat/error.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/monte_carlo.h"
@@ -30,22 +31,7 @@ Scenario short_hover(const std::string& extra_controller = "") {
   return parse_scenario(text, "short_hover.yaml");
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    if (c == ',' && !quoted) {
-      cells.push_back(cell);
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells.push_back(cell);
-  return cells;
-}
+using io::split_csv_line;
 
 class CampaignFiles : public ::testing::Test {
  protected:
@@ -73,7 +59,7 @@ TEST(Compare, ASmallComparisonFillsEveryColumnOfEveryRow) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   for (const char* column : {"rms_position_error_m", "max_position_error_m", "max_attitude_error_deg",
                              "peak_angular_rate_radps", "peak_angular_acceleration_radps2", "peak_moment_Nm",
                              "peak_thrust_N", "thrust_saturated_s", "moment_saturated_s", "infeasible_lookup_s",
@@ -83,7 +69,7 @@ TEST(Compare, ASmallComparisonFillsEveryColumnOfEveryRow) {
   int data_rows = 0;
   while (std::getline(in, line)) {
     ++data_rows;
-    EXPECT_EQ(split(line).size(), header.size()) << line;
+    EXPECT_EQ(split_csv_line(line).size(), header.size()) << line;
   }
   EXPECT_EQ(data_rows, 6);
   EXPECT_FALSE(rows[0].summary.result.diverged) << "the simple plant, nominal, must be flown";
@@ -136,7 +122,7 @@ std::vector<double> first_logged_state(const Scenario& sc) {
   std::getline(in, line);  // header
   std::getline(in, line);
   std::vector<double> v;
-  for (const std::string& cell : split(line)) v.push_back(std::stod(cell));
+  for (const std::string& cell : split_csv_line(line)) v.push_back(std::stod(cell));
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "aerobat/io/csv.h"
 #include "test_support.h"
 
 namespace aerobat {
@@ -36,15 +37,6 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') out.emplace_back();
-    else out.back() += c;
-  }
-  return out;
-}
-
 bool parse(const std::string& cell, double& value) {
   char* end = nullptr;
   value = std::strtod(cell.c_str(), &end);
@@ -66,7 +58,7 @@ std::string compare_csv(const std::string& name, const std::string& committed, c
     return name + ": " + std::to_string(a.size()) + " lines committed, " + std::to_string(b.size()) + " produced";
   }
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto ca = cells_of(a[i]), cb = cells_of(b[i]);
+    const auto ca = io::split_csv_line(a[i]), cb = io::split_csv_line(b[i]);
     if (ca.size() != cb.size()) return name + ":" + std::to_string(i + 1) + ": different column counts";
     for (std::size_t j = 0; j < ca.size(); ++j) {
       double x = 0, y = 0;

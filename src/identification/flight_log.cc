@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "aerobat/error.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::identification {
@@ -15,15 +16,6 @@ namespace {
 const char* const kRequired[] = {"t_s",     "x_m",     "y_m",     "z_m",     "qw",          "qx",
                                  "qy",      "qz",      "u_B_mps", "v_B_mps", "w_B_mps",     "p_radps",
                                  "q_radps", "r_radps", "thrust_N", "moment_x_Nm", "moment_y_Nm", "moment_z_Nm"};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::stringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 void read_provenance(const std::string& line, FlightLog& log) {
   const auto field = [&](const std::string& key) -> std::string {
@@ -54,7 +46,7 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
       read_provenance(line, log);
       continue;
     }
-    header = split(line);
+    header = io::split_csv_line(line);
     break;
   }
   if (header.empty()) throw InputError(source, 0, "", "file is empty: expected a CSV header line with t_s, x_m, ...");
@@ -78,7 +70,7 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = io::split_csv_line(line);
     if (cells.size() != header.size()) {
       throw InputError(source, line_number, "", "expected " + std::to_string(header.size()) + " columns",
                        std::to_string(cells.size()));

@@ -15,6 +15,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/simulation/monte_carlo.h"
 #include "aerobat/viz/replay.h"
 
@@ -41,11 +42,11 @@ class CsvInput {
       ++number;
       if (line.empty() || line[0] == '#') continue;
       if (columns_.empty()) {
-        columns_ = split(line);
+        columns_ = io::split_csv_line(line);
         header_line_ = number;
         continue;
       }
-      rows_.push_back(split(line));
+      rows_.push_back(io::split_csv_line(line));
       lines_.push_back(number);
       if (rows_.back().size() != columns_.size()) {
         throw InputError(path_, number, "", "expected " + std::to_string(columns_.size()) + " cells, got " +
@@ -71,26 +72,6 @@ class CsvInput {
   }
 
  private:
-  static std::vector<std::string> split(const std::string& line) {  // RFC 4180 quotes, as compare writes
-    std::vector<std::string> cells(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (c == '"') {
-        if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
-          cells.back() += '"';
-          ++i;
-        } else {
-          quoted = !quoted;
-        }
-      } else if (c == ',' && !quoted) {
-        cells.emplace_back();
-      } else {
-        cells.back() += c;
-      }
-    }
-    return cells;
-  }
   std::string path_;
   int header_line_ = 0;
   std::vector<std::string> columns_;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::simulation {
@@ -236,9 +237,7 @@ RunsFile read_runs_file(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::istringstream cs(line);
-    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = io::split_csv_line(line);
     if (static_cast<int>(cells.size()) != kRunsColumns) {
       fail("", "expected " + std::to_string(kRunsColumns) + " columns, got " + std::to_string(cells.size()),
            line.substr(0, 60));

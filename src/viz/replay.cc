@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/identification/flight_log.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/yaml_reader.h"
@@ -26,15 +27,6 @@ const char* const kReplayColumns[] = {"ref_x_m", "ref_y_m", "ref_z_m", "ref_beta
                                       "qd_z",    "err_m",   "att_err_deg", "wdot_radps2"};
 constexpr std::size_t kReplayColumnCount = sizeof kReplayColumns / sizeof kReplayColumns[0];
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::stringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 // The replay's columns of every data row, in the row order of the flight-log reader. The reader has
 // already checked the row structure (column counts, time order, the state's numbers); this only reads
 // and checks the extra columns' numbers, with the same skipping of comment and blank lines.
@@ -48,7 +40,7 @@ std::vector<std::array<double, kReplayColumnCount>> read_replay_columns(const st
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    header = split(line);
+    header = io::split_csv_line(line);
     break;
   }
   std::array<std::size_t, kReplayColumnCount> index{};
@@ -66,7 +58,7 @@ std::vector<std::array<double, kReplayColumnCount>> read_replay_columns(const st
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = io::split_csv_line(line);
     std::array<double, kReplayColumnCount> row{};
     for (std::size_t k = 0; k < kReplayColumnCount; ++k) {
       AEROBAT_ASSERT(index[k] < cells.size(), "the flight-log reader checked the column count");
