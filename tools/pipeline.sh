@@ -43,9 +43,13 @@ for scenario in helix_coordinated hover_to_hover_beta four_point_hover_beta hove
   "$cli" view "$out/$scenario.csv" --planform "$planform" -o "$out/replays/$scenario.html"
 done
 
-step "closed-loop comparison: 3 scenarios x 2 look-up rules x 4 plants x 4 options"
-"$cli" compare "$scenarios/helix_coordinated.yaml" "$scenarios/hover_to_hover_beta.yaml" \
-  "$scenarios/four_point_hover_beta.yaml" --lookup coordinated,beta_coordinated \
+step "closed-loop comparison: 7 scenarios x 4 plants x 4 options"
+# The thesis's four scenarios, each with its own look-up rule, and three of them with a low attitude
+# weight (k_psi = 0.05): the gain variant that survives part of the finite-section plant.
+"$cli" compare "$scenarios/helix_coordinated.yaml" "$scenarios/hover_to_hover_coordinated.yaml" \
+  "$scenarios/hover_to_hover_beta.yaml" "$scenarios/four_point_hover_beta.yaml" \
+  "$scenarios/helix_coordinated_low_kpsi.yaml" "$scenarios/hover_to_hover_beta_low_kpsi.yaml" \
+  "$scenarios/four_point_hover_beta_low_kpsi.yaml" \
   --option nominal,saturation,noise,feedforward -o "$out/compare"
 
 step "Monte Carlo: two campaigns of 200 runs of 20 s of the four-point hover"

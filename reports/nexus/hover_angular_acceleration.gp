@@ -13,4 +13,6 @@ set format y '%.0e'
 plot 'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 1) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'coordinated, nominal (diverged)', \
      'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 2) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'coordinated, saturation', \
      'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 3) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'beta_coordinated, nominal', \
-     'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 4) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'beta_coordinated, saturation'
+     'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 4) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'beta_coordinated, saturation', \
+     'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 5) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'beta_coordinated, nominal', \
+     'hover_angular_acceleration.csv' using (column(2)):(abs(column(1) - 6) < 1e-09 ? column(3) : NaN) skip 1 with linespoints pt 7 ps 0.3 title 'beta_coordinated, saturation (diverged)'

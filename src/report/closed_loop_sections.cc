@@ -492,22 +492,24 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
 void add_replays(const std::vector<Metric>& metrics, const std::string& logs, const std::string& planform_path,
                  ReportWriter& writer) {
   struct Pick {
-    const char *trajectory, *lookup, *plant, *option, *why;
+    const char *scenario, *plant, *option, *why;
   };
   const Pick picks[] = {
-      {"helix", "coordinated", "simple", "nominal", "the helix in coordinated flight (thesis fig. 5-4)"},
-      {"hover_to_hover", "beta_coordinated", "simple", "nominal", "hover to hover, beta-coordinated (fig. 5-5)"},
-      {"hover_to_hover", "coordinated", "simple", "saturation",
+      {"helix_coordinated", "simple", "nominal", "the helix in coordinated flight (thesis fig. 5-4)"},
+      {"hover_to_hover_beta", "simple", "nominal", "hover to hover, beta-coordinated (fig. 5-5)"},
+      {"hover_to_hover_coordinated", "simple", "saturation",
        "hover to hover, coordinated: held only with the actuators clamped (fig. 5-6's rule)"},
-      {"four_point_hover", "beta_coordinated", "simple", "nominal", "the four-point hover (fig. 6-2)"},
-      {"four_point_hover", "beta_coordinated", "finite_section", "nominal",
-       "the four-point hover on the finite-section plant, up to its divergence"}};
+      {"four_point_hover_beta", "simple", "nominal", "the four-point hover (fig. 6-2)"},
+      {"four_point_hover_beta", "finite_section", "nominal",
+       "the four-point hover on the finite-section plant, up to its divergence"},
+      {"four_point_hover_beta_low_kpsi", "finite_section", "nominal",
+       "the four-point hover on the finite-section plant with k_psi = 0.05"}};
   const geometry::Planform planform = geometry::load_planform(planform_path);
   fs::create_directories(fs::path(writer.partial_dir()) / "replays");
   std::string list;
   for (const Pick& p : picks) {
     const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
-      return m.trajectory == p.trajectory && m.lookup == p.lookup && m.plant == p.plant && m.option == p.option;
+      return m.scenario == p.scenario && m.plant == p.plant && m.option == p.option;
     });
     if (it == metrics.end()) continue;
     const std::string name = "replays/" + it->label() + ".html";
@@ -550,10 +552,10 @@ void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& write
           if (m.plant != plant || m.lookup != lookup || m.option != "nominal") continue;
           ++runs;
           if (m.diverged) {
-            diverged += std::string(diverged.empty() ? "" : ", ") + m.trajectory + " at " + g3(m.diverged_at_s) + " s";
+            diverged += std::string(diverged.empty() ? "" : ", ") + m.scenario + " at " + g3(m.diverged_at_s) + " s";
           } else {
             ++ok;
-            flown += std::string(flown.empty() ? "" : ", ") + m.trajectory + " " + g3(m.rms_m) + " m";
+            flown += std::string(flown.empty() ? "" : ", ") + m.scenario + " " + g3(m.rms_m) + " m";
           }
         }
         if (runs == 0) continue;
