@@ -8,6 +8,7 @@
 
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/control/lie.h"
+#include "aerobat/error.h"
 #include "aerobat/io/coefficients.h"
 #include "aerobat/io/yaml_reader.h"
 
@@ -249,6 +250,7 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
                         std::ostream* log) {
   const geometry::Planform& planform = models.planform;
   const aero::AerodynamicConstants& constants = models.constants;
+  AEROBAT_ASSERT(planform.mass && planform.propeller, "run_scenario needs models from load_models");
   // The plant: the nominal aircraft with its parameters perturbed; the controller keeps the nominal ones.
   geometry::Planform plant_planform = planform;
   plant_planform.mass->mass_kg *= perturbation.mass_scale;
