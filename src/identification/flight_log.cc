@@ -58,6 +58,10 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
   for (const char* name : kRequired) {
     if (!column.count(name)) throw InputError(source, line_number, name, "missing column (docs/scenario-format.md lists the log's columns)");
   }
+  for (const std::string& name : options.extra_columns) {
+    if (!column.count(name)) throw InputError(source, line_number, name, "missing column: " + options.extra_columns_reason);
+  }
+  log.extra.resize(options.extra_columns.size());
   const bool has_rate = column.count("thrust_rate_Nps") && column.count("thrust_ddot_Nps2");
   const bool has_accel = column.count("ax_B_mps2") && column.count("ay_B_mps2") && column.count("az_B_mps2");
   log.has_thrust_polynomial = has_rate;
@@ -65,6 +69,7 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
   std::vector<std::string> used(std::begin(kRequired), std::end(kRequired));
   if (has_rate) used.insert(used.end(), {"thrust_rate_Nps", "thrust_ddot_Nps2"});
   if (has_accel) used.insert(used.end(), {"ax_B_mps2", "ay_B_mps2", "az_B_mps2"});
+  used.insert(used.end(), options.extra_columns.begin(), options.extra_columns.end());
   std::vector<int> used_line;
   while (std::getline(in, line)) {
     ++line_number;
@@ -112,6 +117,7 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
     log.thrust_ddot_Nps2.push_back(has_rate ? v["thrust_ddot_Nps2"] : 0.0);
     log.moment_B_Nm.emplace_back(v["moment_x_Nm"], v["moment_y_Nm"], v["moment_z_Nm"]);
     if (has_accel) log.specific_force_B_mps2.emplace_back(v["ax_B_mps2"], v["ay_B_mps2"], v["az_B_mps2"]);
+    for (std::size_t k = 0; k < options.extra_columns.size(); ++k) log.extra[k].push_back(v[options.extra_columns[k]]);
     used_line.push_back(line_number);
   }
   if (log.size() < 10) throw InputError(source, line_number, "", "needs at least 10 rows of data", std::to_string(log.size()));

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,7 +10,6 @@
 #include <sstream>
 
 #include "aerobat/error.h"
-#include "aerobat/io/csv.h"
 #include "aerobat/identification/flight_log.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/yaml_reader.h"
@@ -25,55 +23,6 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // The columns the replay needs beyond the flight-log reader's (which reads and checks the state).
 const char* const kReplayColumns[] = {"ref_x_m", "ref_y_m", "ref_z_m", "ref_beta_deg", "qd_w", "qd_x", "qd_y",
                                       "qd_z",    "err_m",   "att_err_deg", "wdot_radps2"};
-constexpr std::size_t kReplayColumnCount = sizeof kReplayColumns / sizeof kReplayColumns[0];
-
-// The replay's columns of every data row, in the row order of the flight-log reader. The reader has
-// already checked the row structure (column counts, time order, the state's numbers); this only reads
-// and checks the extra columns' numbers, with the same skipping of comment and blank lines.
-std::vector<std::array<double, kReplayColumnCount>> read_replay_columns(const std::string& text,
-                                                                        const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int line_number = 0;
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    header = io::split_csv_line(line);
-    break;
-  }
-  std::array<std::size_t, kReplayColumnCount> index{};
-  for (std::size_t k = 0; k < kReplayColumnCount; ++k) {
-    const auto at = std::find(header.begin(), header.end(), kReplayColumns[k]);
-    if (at == header.end()) {
-      throw InputError(source, line_number, kReplayColumns[k],
-                       "missing column: the replay needs the reference, desired attitude and error columns of "
-                       "`aerobat simulate`'s log (docs/scenario-format.md)");
-    }
-    index[k] = static_cast<std::size_t>(at - header.begin());
-  }
-  std::vector<std::array<double, kReplayColumnCount>> rows;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = io::split_csv_line(line);
-    std::array<double, kReplayColumnCount> row{};
-    for (std::size_t k = 0; k < kReplayColumnCount; ++k) {
-      AEROBAT_ASSERT(index[k] < cells.size(), "the flight-log reader checked the column count");
-      const std::string& cell = cells[index[k]];
-      char* end = nullptr;
-      row[k] = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || end != cell.c_str() + cell.size()) {
-        throw InputError(source, line_number, kReplayColumns[k], "not a number", cell);
-      }
-      if (!std::isfinite(row[k])) throw InputError(source, line_number, kReplayColumns[k], "non-finite value", cell);
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // ---- JSON text ---------------------------------------------------------------------------------------
 
@@ -262,8 +211,13 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   const std::string css = read_viewer_file(dir + "/replay.css", "</style");
   const std::string app_js = read_viewer_file(dir + "/replay.js", "</script");
 
-  const std::string log_text = io::yaml::read_text_file(log_path);
-  const identification::FlightLog log = identification::parse_flight_log(log_text, log_path);
+  // One pass over the log: the flight-log reader's state columns and checks, plus the replay's columns.
+  identification::LogReadOptions read;
+  read.extra_columns.assign(std::begin(kReplayColumns), std::end(kReplayColumns));
+  read.extra_columns_reason =
+      "the replay needs the reference, desired attitude and error columns of `aerobat simulate`'s log "
+      "(docs/scenario-format.md)";
+  const identification::FlightLog log = identification::load_flight_log(log_path, read);
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
     throw InputError(log_path, 1, "planform_fingerprint",
                      "the log was recorded for '" + log.aircraft + "', not for the planform '" + planform.name + "' (" +
@@ -274,9 +228,6 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
     throw InputError(planform.source_file, 0, "mass_properties",
                      "the replay needs the planform's mass properties (CG for the drawing, mass for the net force)");
   }
-  const auto extra = read_replay_columns(log_text, log_path);
-  AEROBAT_ASSERT(extra.size() == log.size(), "the replay's column reader saw " << extra.size()
-                                                                              << " rows, the flight-log reader " << log.size());
 
   // Thinning: every stride-th row, the last always kept.
   const std::size_t n = log.size();
@@ -315,7 +266,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
         thrust_a(thrust, "%.4g");
     for (const std::size_t i : frames.row) {
       const auto& s = log.state[i];
-      const auto& x = extra[i];
+      const auto x = [&](std::size_t column) { return log.extra[column][i]; };  // kReplayColumns order
       t_a.add(log.t_s[i]);
       p_a.add(s.p_I_m);
       q_a.add(s.q_IB.w());
@@ -325,16 +276,16 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
       v_a.add(v_I_mps(i));
       const std::size_t lo = i >= frames.stride ? i - frames.stride : 0, hi = std::min(n - 1, i + frames.stride);
       a_a.add(Eigen::Vector3d((v_I_mps(hi) - v_I_mps(lo)) / (log.t_s[hi] - log.t_s[lo])));
-      ref_a.add(Eigen::Vector3d(x[0], x[1], x[2]));
-      beta_a.add(x[3] * kDegToRad);
-      const Eigen::Quaterniond qd_IB = Eigen::Quaterniond(x[4], x[5], x[6], x[7]).normalized();
+      ref_a.add(Eigen::Vector3d(x(0), x(1), x(2)));
+      beta_a.add(x(3) * kDegToRad);
+      const Eigen::Quaterniond qd_IB = Eigen::Quaterniond(x(4), x(5), x(6), x(7)).normalized();
       qd_a.add(qd_IB.w());
       qd_a.add(qd_IB.x());
       qd_a.add(qd_IB.y());
       qd_a.add(qd_IB.z());
-      err_a.add(x[8]);
-      att_a.add(x[9]);
-      wdot_a.add(x[10]);
+      err_a.add(x(8));
+      att_a.add(x(9));
+      wdot_a.add(x(10));
       thrust_a.add(log.thrust_N[i]);
     }
   }
@@ -349,12 +300,13 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
     JsonArray st_a(st, "%.6f"), e_lo_a(e_lo, "%.4g"), e_hi_a(e_hi, "%.4g"), w_lo_a(w_lo, "%.4g"), w_hi_a(w_hi, "%.4g");
     for (std::size_t b = 0; b < bins; ++b) {
       const std::size_t begin = b * n / bins, end = std::max(begin + 1, (b + 1) * n / bins);
-      double e_min = extra[begin][8], e_max = e_min, w_min = extra[begin][10], w_max = w_min;
+      const std::vector<double>& err_m = log.extra[8], &wdot_radps2 = log.extra[10];  // kReplayColumns order
+      double e_min = err_m[begin], e_max = e_min, w_min = wdot_radps2[begin], w_max = w_min;
       for (std::size_t i = begin; i < end; ++i) {
-        e_min = std::min(e_min, extra[i][8]);
-        e_max = std::max(e_max, extra[i][8]);
-        w_min = std::min(w_min, extra[i][10]);
-        w_max = std::max(w_max, extra[i][10]);
+        e_min = std::min(e_min, err_m[i]);
+        e_max = std::max(e_max, err_m[i]);
+        w_min = std::min(w_min, wdot_radps2[i]);
+        w_max = std::max(w_max, wdot_radps2[i]);
       }
       st_a.add(log.t_s[begin]);
       e_lo_a.add(e_min);

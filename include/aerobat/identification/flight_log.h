@@ -24,6 +24,8 @@ struct FlightLog {
   std::vector<double> thrust_N, thrust_rate_Nps, thrust_ddot_Nps2;  ///< rates zero if absent
   std::vector<Eigen::Vector3d> moment_B_Nm;
   std::vector<Eigen::Vector3d> specific_force_B_mps2;  ///< empty without accelerometer columns
+  /// The columns of LogReadOptions::extra_columns, in that order, one value per kept row.
+  std::vector<std::vector<double>> extra;
   bool has_thrust_polynomial = false;
   int dropped_rows = 0;                          ///< rows with NaN dropped on request
   std::size_t size() const { return t_s.size(); }
@@ -32,6 +34,10 @@ struct FlightLog {
 struct LogReadOptions {
   bool drop_nan_rows = false;      ///< otherwise a NaN anywhere in a used column is an error
   double max_gap_ratio = 1.5;      ///< a time step longer than this times the median is a gap (error)
+  /// Further columns a caller needs (e.g. the replay's reference columns), read in the same pass and
+  /// checked like the required ones; a missing one is an error saying `extra_columns_reason`.
+  std::vector<std::string> extra_columns;
+  std::string extra_columns_reason = "needed by the caller";
 };
 
 /// @throws InputError naming the file, line, column and value: missing file or columns, unparsable or
