@@ -81,6 +81,17 @@ TEST(Compare, ASmallComparisonFillsEveryColumnOfEveryRow) {
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + 6);
 }
 
+TEST_F(CampaignFiles, MetricsReadBackWriteTheSameTable) {
+  const auto cases = expand_comparison({short_hover(), short_hover("k_psi: 0.001")}, {}, {PlantKind::kSimple},
+                                       {CompareOption::kNominal, CompareOption::kSaturation}, {});
+  const std::string csv = comparison_csv(run_comparison(cases, 2));
+  io::write_file_atomically(path("metrics.csv"), csv);
+  const std::vector<CompareRow> back = read_comparison_csv(path("metrics.csv"));
+  ASSERT_EQ(back.size(), 4u);
+  EXPECT_TRUE(back[2].summary.result.diverged) << "the unstable gain set's row";
+  EXPECT_EQ(comparison_csv(back), csv);
+}
+
 TEST(Compare, ResultsDoNotDependOnTheThreadCount) {
   const auto cases = expand_comparison({short_hover()}, {}, {PlantKind::kSimple, PlantKind::kFiniteSectionNoOmega},
                                        {CompareOption::kNominal, CompareOption::kFeedforward}, {});

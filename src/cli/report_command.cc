@@ -105,22 +105,25 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
   const std::string planforms_dir =
       a.planforms_dir.empty() ? fs::path(a.planform).parent_path().string() : a.planforms_dir;
 
+  // The closed-loop inputs are read before anything is written: a bad one leaves no trace.
+  report::ClosedLoopInputs closed_loop;
+  closed_loop.compare_dir = a.compare;
+  closed_loop.montecarlo_dir = a.montecarlo;
+  closed_loop.planform_path = a.planform;
+  const report::ClosedLoopResults closed_loop_results = report::read_closed_loop_results(closed_loop);
+
   report::ReportWriter writer(output, gnuplot);
   writer.heading(1, "aerobat report: " + name);
   writer.paragraph("- aerobat " + std::string(AEROBAT_VERSION) + "\n- planform: " + planform.name + " (`" +
                    display_path(a.planform) + "`, fingerprint " + hex16(planform.fingerprint()) + ")\n" +
                    "- contents and methods: docs/report.md\n\nRegenerate (from the repository root, after building):");
   writer.code_block(regeneration_commands(a, output, name));
-  report::ClosedLoopInputs closed_loop;
-  closed_loop.compare_dir = a.compare;
-  closed_loop.montecarlo_dir = a.montecarlo;
-  closed_loop.planform_path = a.planform;
   if (!a.compare.empty() || !a.montecarlo.empty()) {
     writer.paragraph("The comparison and Monte Carlo inputs come from `aerobat compare` and `aerobat montecarlo` "
                      "(docs/campaigns.md); for the bundled Nexus, `bash tools/main.sh` runs every step, listed in "
                      "`tools/pipeline.sh`.");
   }
-  report::add_closed_loop_summary(closed_loop, writer);
+  report::add_closed_loop_summary(closed_loop_results, writer);
 
   const report::PlanformAero aero = report::compute_planform_aero(planform, options);
   report::add_lift_curve_section(planform, aero, writer);
@@ -131,7 +134,7 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
     report::add_coefficients_section(planform, aero, a.coefficients, display_path(a.coefficients), writer);
   }
   if (!a.forces.empty()) report::add_fidelity_map_section(a.forces, display_path(a.forces), writer);
-  report::add_closed_loop_sections(closed_loop, writer);
+  report::add_closed_loop_sections(closed_loop_results, writer);
   writer.commit();
 
   int figures = 0;

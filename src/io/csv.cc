@@ -1,5 +1,12 @@
 #include "aerobat/io/csv.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "aerobat/error.h"
+#include "aerobat/io/yaml_reader.h"
+
 namespace aerobat::io {
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -22,6 +29,45 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     }
   }
   return cells;
+}
+
+CsvFile::CsvFile(std::string path) : path_(std::move(path)) {
+  std::istringstream in(yaml::read_text_file(path_));
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (columns_.empty()) {
+      columns_ = split_csv_line(line);
+      header_line_ = number;
+      continue;
+    }
+    rows_.push_back(split_csv_line(line));
+    lines_.push_back(number);
+    if (rows_.back().size() != columns_.size()) {
+      throw InputError(path_, number, "",
+                       "expected " + std::to_string(columns_.size()) + " cells, got " +
+                           std::to_string(rows_.back().size()),
+                       line.substr(0, 60));
+    }
+  }
+  if (columns_.empty()) throw InputError(path_, 0, "", "empty file: no header line");
+}
+
+std::size_t CsvFile::column(const std::string& name) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  if (it == columns_.end()) throw InputError(path_, header_line_, name, "missing column");
+  return static_cast<std::size_t>(it - columns_.begin());
+}
+
+double CsvFile::number(std::size_t row, std::size_t col) const {
+  const std::string& cell = rows_[row][col];
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0') throw InputError(path_, lines_[row], columns_[col], "not a number", cell);
+  return v;
 }
 
 }  // namespace aerobat::io

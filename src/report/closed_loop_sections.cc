@@ -6,12 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <set>
-#include <sstream>
 
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
@@ -27,104 +23,14 @@ namespace fs = std::filesystem;
 
 /// Figures show the logs at this interval at most: enough for curves of seconds, small enough to commit.
 constexpr double kFigureInterval_s = 0.05;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 /// Tick labels of logarithmic axes (gnuplot's default prints every decade with seven decimals).
 constexpr const char* kLogFormat = "set format y '%.0e'";
 
-/// A CSV file read for the report: comment lines (#) skipped, the first other line is the header.
-class CsvInput {
- public:
-  explicit CsvInput(std::string path) : path_(std::move(path)) {
-    std::ifstream in(path_);
-    if (!in) throw InputError(path_, 0, "", "cannot open the file");
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty() || line[0] == '#') continue;
-      if (columns_.empty()) {
-        columns_ = io::split_csv_line(line);
-        header_line_ = number;
-        continue;
-      }
-      rows_.push_back(io::split_csv_line(line));
-      lines_.push_back(number);
-      if (rows_.back().size() != columns_.size()) {
-        throw InputError(path_, number, "", "expected " + std::to_string(columns_.size()) + " cells, got " +
-                                                std::to_string(rows_.back().size()),
-                         line.substr(0, 60));
-      }
-    }
-    if (columns_.empty()) throw InputError(path_, 0, "", "empty file: no header line");
-  }
-  std::size_t size() const { return rows_.size(); }
-  std::size_t column(const std::string& name) const {
-    const auto it = std::find(columns_.begin(), columns_.end(), name);
-    if (it == columns_.end()) throw InputError(path_, header_line_, name, "missing column");
-    return static_cast<std::size_t>(it - columns_.begin());
-  }
-  const std::string& text(std::size_t row, std::size_t col) const { return rows_[row][col]; }
-  double number(std::size_t row, std::size_t col) const {
-    const std::string& cell = rows_[row][col];
-    char* end = nullptr;
-    const double v = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0') throw InputError(path_, lines_[row], columns_[col], "not a number", cell);
-    return v;
-  }
-
- private:
-  std::string path_;
-  int header_line_ = 0;
-  std::vector<std::string> columns_;
-  std::vector<std::vector<std::string>> rows_;
-  std::vector<int> lines_;
-};
-
-/// One row of metrics.csv, with the fields the report uses.
-struct Metric {
-  std::string scenario, trajectory, lookup, plant, option, reason;
-  bool diverged = false;
-  double diverged_at_s = 0, rms_m = 0, max_m = 0, rms_after_m = 0, max_attitude_deg = 0, peak_rate_radps = 0,
-         peak_wdot = 0, peak_wdot_hover = 0, peak_moment_Nm = 0, peak_thrust_N = 0, thrust_sat_s = 0,
-         moment_sat_s = 0, infeasible_s = 0;
-  std::string label() const { return scenario + "." + lookup + "." + plant + "." + option; }
-};
-
-std::vector<Metric> read_metrics(const std::string& path) {
-  const CsvInput csv(path);
-  std::vector<Metric> out;
-  const auto c = [&](const char* name) { return csv.column(name); };
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    Metric m;
-    m.scenario = csv.text(r, c("scenario"));
-    m.trajectory = csv.text(r, c("trajectory"));
-    m.lookup = csv.text(r, c("lookup"));
-    m.plant = csv.text(r, c("plant"));
-    m.option = csv.text(r, c("option"));
-    m.reason = csv.text(r, c("divergence_reason"));
-    m.diverged = csv.number(r, c("diverged")) != 0.0;
-    m.diverged_at_s = csv.number(r, c("diverged_at_s"));
-    m.rms_m = csv.number(r, c("rms_position_error_m"));
-    m.max_m = csv.number(r, c("max_position_error_m"));
-    m.rms_after_m = csv.number(r, c("rms_position_error_after_transient_m"));
-    m.max_attitude_deg = csv.number(r, c("max_attitude_error_deg"));
-    m.peak_rate_radps = csv.number(r, c("peak_angular_rate_radps"));
-    m.peak_wdot = csv.number(r, c("peak_angular_acceleration_radps2"));
-    m.peak_wdot_hover = csv.number(r, c("peak_angular_acceleration_in_hover_radps2"));
-    m.peak_moment_Nm = csv.number(r, c("peak_moment_Nm"));
-    m.peak_thrust_N = csv.number(r, c("peak_thrust_N"));
-    m.thrust_sat_s = csv.number(r, c("thrust_saturated_s"));
-    m.moment_sat_s = csv.number(r, c("moment_saturated_s"));
-    m.infeasible_s = csv.number(r, c("infeasible_lookup_s"));
-    out.push_back(m);
-  }
-  if (out.empty()) throw InputError(path, 0, "", "no runs in the metrics file");
-  return out;
-}
-
-std::string outcome_cell(const Metric& m) {
-  if (!m.diverged) return format_number(m.rms_m);
+std::string outcome_cell(const simulation::CompareRow& m) {
+  if (!m.summary.result.diverged) return format_number(m.summary.rms_position_error_m);
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "diverged at %.3g s", m.diverged_at_s);
+  std::snprintf(buffer, sizeof buffer, "diverged at %.3g s", m.summary.result.diverged_at_s);
   return buffer;
 }
 
@@ -145,7 +51,7 @@ struct LogSeries {
   std::vector<std::vector<double>> rows;  ///< one vector per kept log row, in `columns` order
 };
 LogSeries read_log(const std::string& path, const std::vector<std::string>& columns) {
-  const CsvInput csv(path);
+  const io::CsvFile csv(path);
   std::vector<std::size_t> index;
   for (const std::string& c : columns) index.push_back(csv.column(c));
   const std::size_t t = csv.column("t_s");
@@ -184,30 +90,30 @@ Series run_series(const std::string& csv, const std::string& x, const std::strin
 const std::vector<std::string> kPlantOrder = {"simple", "finite_section", "finite_section_no_omega",
                                               "finite_section_no_wake"};
 
-void add_fidelity_tables(const std::vector<Metric>& metrics, ReportWriter& writer) {
+void add_fidelity_tables(const std::vector<simulation::CompareRow>& metrics, ReportWriter& writer) {
   // Headline: RMS position error (or the divergence time) per plant, for each option.
   std::vector<std::string> plants, options;
   for (const std::string& p : kPlantOrder) {
-    for (const Metric& m : metrics) {
+    for (const simulation::CompareRow& m : metrics) {
       if (m.plant == p) {
         add_unique(plants, p);
         break;
       }
     }
   }
-  for (const Metric& m : metrics) add_unique(options, m.option);
+  for (const simulation::CompareRow& m : metrics) add_unique(options, m.option);
   std::vector<std::string> columns = {"scenario", "lookup", "option"};
   for (const std::string& p : plants) columns.push_back(p + "_rms_position_error_m");
   CsvTable headline(columns);
   std::vector<std::pair<std::string, std::string>> cases;
-  for (const Metric& m : metrics) add_unique(cases, {m.scenario, m.lookup});
+  for (const simulation::CompareRow& m : metrics) add_unique(cases, {m.scenario, m.lookup});
   for (const std::string& option : options) {
     for (const auto& [scenario, lookup] : cases) {
       std::vector<Cell> row = {scenario, lookup, option};
       bool any = false;
       for (const std::string& p : plants) {
         std::string cell = "-";
-        for (const Metric& m : metrics) {
+        for (const simulation::CompareRow& m : metrics) {
           if (m.scenario == scenario && m.lookup == lookup && m.plant == p && m.option == option) {
             cell = outcome_cell(m);
             any = true;
@@ -233,11 +139,11 @@ void add_fidelity_tables(const std::vector<Metric>& metrics, ReportWriter& write
                  "peak_angular_acceleration_radps2", "peak_angular_acceleration_in_hover_radps2", "peak_moment_Nm",
                  "peak_thrust_N", "thrust_saturated_s", "moment_saturated_s", "infeasible_lookup_s", "diverged_at_s",
                  "divergence"});
-  for (const Metric& m : metrics) {
-    full.add_row({m.scenario, m.lookup, m.plant, m.option, m.rms_m, m.max_m,
-                  m.diverged ? Cell("-") : Cell(m.rms_after_m), m.max_attitude_deg, m.peak_rate_radps, m.peak_wdot,
-                  m.peak_wdot_hover, m.peak_moment_Nm, m.peak_thrust_N, m.thrust_sat_s, m.moment_sat_s,
-                  m.infeasible_s, m.diverged ? Cell(m.diverged_at_s) : Cell("-"), short_reason(m.reason)});
+  for (const simulation::CompareRow& m : metrics) {
+    full.add_row({m.scenario, m.lookup, m.plant, m.option, m.summary.rms_position_error_m, m.summary.max_position_error_m,
+                  m.summary.result.diverged ? Cell("-") : Cell(m.summary.rms_position_error_after_transient_m), m.summary.max_attitude_error_rad * kRadToDeg, m.summary.peak_angular_rate_radps, m.summary.peak_angular_acceleration_radps2,
+                  m.summary.peak_angular_acceleration_in_hover_radps2, m.summary.peak_moment_Nm, m.summary.peak_thrust_N, m.summary.thrust_saturated_s, m.summary.moment_saturated_s,
+                  m.summary.infeasible_lookup_s, m.summary.result.diverged ? Cell(m.summary.result.diverged_at_s) : Cell("-"), short_reason(m.summary.result.reason)});
   }
   writer.table({"fidelity_table", "Every run of the comparison",
                 "Metrics up to the end of the run or to the divergence (errors of the true state; the time "
@@ -249,9 +155,9 @@ void add_fidelity_tables(const std::vector<Metric>& metrics, ReportWriter& write
 }
 
 /// Error histories: |p - p_ref| against time on every plant, one figure per scenario and look-up rule.
-void add_error_histories(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
+void add_error_histories(const std::vector<simulation::CompareRow>& metrics, const std::string& logs, ReportWriter& writer) {
   std::vector<std::pair<std::string, std::string>> cases;
-  for (const Metric& m : metrics) {
+  for (const simulation::CompareRow& m : metrics) {
     if (m.option == "nominal") add_unique(cases, {m.scenario, m.lookup});
   }
   for (const auto& [scenario, lookup] : cases) {
@@ -267,7 +173,7 @@ void add_error_histories(const std::vector<Metric>& metrics, const std::string& 
     std::string caption = "Nominal option. ";
     int id = 0;
     for (const std::string& plant : kPlantOrder) {
-      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const simulation::CompareRow& m) {
         return m.scenario == scenario && m.lookup == lookup && m.plant == plant && m.option == "nominal";
       });
       if (it == metrics.end()) continue;
@@ -275,8 +181,8 @@ void add_error_histories(const std::vector<Metric>& metrics, const std::string& 
       const LogSeries log = read_log(logs + "/" + it->label() + ".csv", {"t_s", "err_m"});
       for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-9)});
       fig.series.push_back(
-          run_series(fig.stem + ".csv", "t_s", "err_m", "plant_id", id, plant + (it->diverged ? " (diverged)" : "")));
-      caption += plant + ": " + (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s" : "RMS " + format_number(it->rms_m) + " m") + ". ";
+          run_series(fig.stem + ".csv", "t_s", "err_m", "plant_id", id, plant + (it->summary.result.diverged ? " (diverged)" : "")));
+      caption += plant + ": " + (it->summary.result.diverged ? "diverged at " + format_number(it->summary.result.diverged_at_s) + " s" : "RMS " + format_number(it->summary.rms_position_error_m) + " m") + ". ";
     }
     if (fig.series.empty()) continue;
     writer.write_csv(fig.stem + ".csv", data);
@@ -287,14 +193,14 @@ void add_error_histories(const std::vector<Metric>& metrics, const std::string& 
 
 /// 3-D trajectories against the reference (figs. 5-4, 6-2): the simple plant, with the finite-section
 /// plant's track up to its divergence.
-void add_trajectories(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
+void add_trajectories(const std::vector<simulation::CompareRow>& metrics, const std::string& logs, ReportWriter& writer) {
   std::vector<std::pair<std::string, std::string>> cases;
-  for (const Metric& m : metrics) {
-    if (m.option == "nominal" && m.plant == "simple" && !m.diverged) add_unique(cases, {m.scenario, m.lookup});
+  for (const simulation::CompareRow& m : metrics) {
+    if (m.option == "nominal" && m.plant == "simple" && !m.summary.result.diverged) add_unique(cases, {m.scenario, m.lookup});
   }
   for (const auto& [scenario, lookup] : cases) {
     const std::string trajectory =
-        std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) { return m.scenario == scenario; })->trajectory;
+        std::find_if(metrics.begin(), metrics.end(), [&](const simulation::CompareRow& m) { return m.scenario == scenario; })->trajectory;
     if (trajectory == "hover_to_hover") continue;  // a straight line: its figure is the angular acceleration
     FigureSpec fig;
     fig.stem = "trajectory_" + stem_of(scenario) + "_" + stem_of(lookup);
@@ -309,7 +215,7 @@ void add_trajectories(const std::vector<Metric>& metrics, const std::string& log
     std::string caption;
     int id = 0;
     for (const std::string& plant : {std::string("simple"), std::string("finite_section")}) {
-      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+      const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const simulation::CompareRow& m) {
         return m.scenario == scenario && m.lookup == lookup && m.plant == plant && m.option == "nominal";
       });
       if (it == metrics.end()) continue;
@@ -325,13 +231,13 @@ void add_trajectories(const std::vector<Metric>& metrics, const std::string& log
       }
       Series s = run_series(fig.stem + ".csv", "x_m", "y_m", "plant_id", id,
                             plant + " plant" +
-                                (it->diverged ? " (until it diverged at " + format_number(it->diverged_at_s) + " s)" : ""));
+                                (it->summary.result.diverged ? " (until it diverged at " + format_number(it->summary.result.diverged_at_s) + " s)" : ""));
       s.z_column = "altitude_m";
       fig.series.push_back(s);
       caption += plant + " plant: " +
-                 (it->diverged ? "diverged at " + format_number(it->diverged_at_s) + " s"
-                               : "RMS error " + format_number(it->rms_m) + " m, after the transient " +
-                                     format_number(it->rms_after_m) + " m") +
+                 (it->summary.result.diverged ? "diverged at " + format_number(it->summary.result.diverged_at_s) + " s"
+                               : "RMS error " + format_number(it->summary.rms_position_error_m) + " m, after the transient " +
+                                     format_number(it->summary.rms_position_error_after_transient_m) + " m") +
                  ". ";
     }
     writer.write_csv(fig.stem + ".csv", data);
@@ -341,9 +247,9 @@ void add_trajectories(const std::vector<Metric>& metrics, const std::string& log
 }
 
 /// Angular acceleration in hover for both look-up rules (fig. 5-6), on the simple plant.
-void add_hover_angular_acceleration(const std::vector<Metric>& metrics, const std::string& logs, ReportWriter& writer) {
-  std::vector<const Metric*> runs;
-  for (const Metric& m : metrics) {
+void add_hover_angular_acceleration(const std::vector<simulation::CompareRow>& metrics, const std::string& logs, ReportWriter& writer) {
+  std::vector<const simulation::CompareRow*> runs;
+  for (const simulation::CompareRow& m : metrics) {
     if (m.trajectory == "hover_to_hover" && m.plant == "simple" && (m.option == "nominal" || m.option == "saturation")) {
       runs.push_back(&m);
     }
@@ -361,18 +267,18 @@ void add_hover_angular_acceleration(const std::vector<Metric>& metrics, const st
   std::string caption =
       "Thesis fig. 5-6, simple plant. The reference hovers for 0-4 s and from 8 s on. ";
   int id = 0;
-  for (const Metric* m : runs) {
+  for (const simulation::CompareRow* m : runs) {
     ++id;
     const LogSeries log = read_log(logs + "/" + m->label() + ".csv", {"t_s", "wdot_radps2"});
     for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-6)});
     Series s = run_series(fig.stem + ".csv", "t_s", "wdot_radps2", "run_id", id,
-                          m->lookup + ", " + m->option + (m->diverged ? " (diverged)" : ""));
+                          m->lookup + ", " + m->option + (m->summary.result.diverged ? " (diverged)" : ""));
     s.style = PlotStyle::kLinesPoints;
     s.style_extra = "pt 7 ps 0.3";
     fig.series.push_back(s);
     caption += m->lookup + " (" + m->option + "): " +
-               (m->diverged ? "diverged at " + format_number(m->diverged_at_s) + " s"
-                            : "peak in hover " + format_number(m->peak_wdot_hover) + " rad/s^2") +
+               (m->summary.result.diverged ? "diverged at " + format_number(m->summary.result.diverged_at_s) + " s"
+                            : "peak in hover " + format_number(m->summary.peak_angular_acceleration_in_hover_radps2) + " rad/s^2") +
                ". ";
   }
   writer.write_csv(fig.stem + ".csv", data);
@@ -380,19 +286,13 @@ void add_hover_angular_acceleration(const std::vector<Metric>& metrics, const st
   writer.figure(fig);
 }
 
-void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
-  const simulation::RunsFile file = simulation::read_runs_file(path);
-  if (file.shard.count != 1) {
-    throw InputError(path, 2, "shard", "is one shard of a campaign: merge the shards with 'aerobat montecarlo-merge' first",
-                     std::to_string(file.shard.index) + "/" + std::to_string(file.shard.count));
-  }
-  const simulation::MonteCarloSpec spec = simulation::spec_from_campaign_line(file.campaign_line, path);
-  const simulation::MonteCarloSummary s = simulation::summarise(file.runs, spec);
-  const std::string name = fs::path(path).stem().string();
+void add_monte_carlo_campaign(const CampaignResults& campaign, ReportWriter& writer) {
+  const simulation::RunsFile& file = campaign.file;
+  const simulation::MonteCarloSpec& spec = campaign.spec;
+  const simulation::MonteCarloSummary& s = campaign.summary;
+  const std::string& name = campaign.name;
   const std::string stem = "montecarlo_" + stem_of(name);
-  const std::string scenario = file.campaign_line.substr(file.campaign_line.find("scenario=") + 9,
-                                                         file.campaign_line.find(';') - file.campaign_line.find("scenario=") - 9);
-  writer.heading(3, "Campaign " + name + " (" + scenario + ")");
+  writer.heading(3, "Campaign " + name + " (" + campaign.scenario + ")");
   char text[1024];
   std::snprintf(text, sizeof text,
                 "%zu runs, seed %llu. Initial errors up to %s m in position, %s m/s in velocity and %s deg in "
@@ -402,11 +302,11 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
                 "**%zu of %zu succeeded (%.1f %%, 95 %% Wilson interval %.1f-%.1f %%); %zu diverged.**",
                 s.runs, static_cast<unsigned long long>(spec.seed), format_number(spec.max_position_error_m).c_str(),
                 format_number(spec.max_velocity_error_mps).c_str(),
-                format_number(spec.max_attitude_error_rad * 180.0 / 3.14159265358979323846).c_str(),
+                format_number(spec.max_attitude_error_rad * kRadToDeg).c_str(),
                 format_number(100 * spec.k_fraction).c_str(), format_number(100 * spec.mass_fraction).c_str(),
                 format_number(100 * spec.inertia_fraction).c_str(), format_number(spec.noise.position_m).c_str(),
                 format_number(spec.noise.velocity_mps).c_str(),
-                format_number(spec.noise.attitude_rad * 180.0 / 3.14159265358979323846).c_str(),
+                format_number(spec.noise.attitude_rad * kRadToDeg).c_str(),
                 format_number(spec.noise.rate_radps).c_str(), format_number(spec.success_position_error_m).c_str(),
                 s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower, 100 * s.wilson_upper, s.diverged);
   writer.paragraph(text);
@@ -421,7 +321,7 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
     const char* unit;
   } kinds[] = {{"position", &s.by_position, spec.max_position_error_m, 1.0, "m"},
                {"velocity", &s.by_velocity, spec.max_velocity_error_mps, 1.0, "m/s"},
-               {"attitude", &s.by_attitude, spec.max_attitude_error_rad, 180.0 / 3.14159265358979323846, "deg"},
+               {"attitude", &s.by_attitude, spec.max_attitude_error_rad, kRadToDeg, "deg"},
                {"combined", &s.by_combined, 1.0, 1.0, "fraction"}};
   int id = 0;
   for (const auto& k : kinds) {
@@ -466,7 +366,7 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
   CsvTable scatter({"success", "position_error_m", "velocity_error_mps", "attitude_error_deg"});
   for (const simulation::MonteCarloRun& r : file.runs) {
     scatter.add_row({r.success ? 1 : 0, r.position_error_m.norm(), r.velocity_error_mps.norm(),
-                     r.attitude_error_rad.norm() * 180.0 / 3.14159265358979323846});
+                     r.attitude_error_rad.norm() * kRadToDeg});
   }
   writer.write_csv(stem + "_runs.csv", scatter);
   FigureSpec sc;
@@ -489,7 +389,7 @@ void add_monte_carlo_campaign(const std::string& path, ReportWriter& writer) {
 
 /// Browser replays (aerobat view) of the thesis's scenarios from the comparison's logs, written into
 /// the report's replays/ folder and linked from the index.
-void add_replays(const std::vector<Metric>& metrics, const std::string& logs, const std::string& planform_path,
+void add_replays(const std::vector<simulation::CompareRow>& metrics, const std::string& logs, const std::string& planform_path,
                  ReportWriter& writer) {
   struct Pick {
     const char *scenario, *plant, *option, *why;
@@ -508,7 +408,7 @@ void add_replays(const std::vector<Metric>& metrics, const std::string& logs, co
   fs::create_directories(fs::path(writer.partial_dir()) / "replays");
   std::string list;
   for (const Pick& p : picks) {
-    const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const Metric& m) {
+    const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const simulation::CompareRow& m) {
       return m.scenario == p.scenario && m.plant == p.plant && m.option == p.option;
     });
     if (it == metrics.end()) continue;
@@ -518,7 +418,7 @@ void add_replays(const std::vector<Metric>& metrics, const std::string& logs, co
     const viz::ReplayFrames frames =
         viz::write_replay(logs + "/" + it->label() + ".csv", planform, writer.partial_dir() + "/" + name, options);
     list += "- [" + std::string(p.why) + "](" + name + ") (" + std::to_string(frames.row.size()) + " frames" +
-            (it->diverged ? ", diverges at " + format_number(it->diverged_at_s) + " s" : "") + ")\n";
+            (it->summary.result.diverged ? ", diverges at " + format_number(it->summary.result.diverged_at_s) + " s" : "") + ")\n";
   }
   if (list.empty()) return;
   writer.heading(3, "Replays");
@@ -529,12 +429,49 @@ void add_replays(const std::vector<Metric>& metrics, const std::string& logs, co
 
 }  // namespace
 
-void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& writer) {
-  if (inputs.compare_dir.empty() && inputs.montecarlo_dir.empty()) return;
+ClosedLoopResults read_closed_loop_results(const ClosedLoopInputs& inputs) {
+  ClosedLoopResults results;
+  results.planform_path = inputs.planform_path;
+  if (!inputs.compare_dir.empty()) {
+    results.comparison = simulation::read_comparison_csv(inputs.compare_dir + "/metrics.csv");
+    if (fs::is_directory(inputs.compare_dir + "/logs")) results.logs_dir = inputs.compare_dir + "/logs";
+  }
+  if (!inputs.montecarlo_dir.empty()) {
+    if (!fs::is_directory(inputs.montecarlo_dir)) {
+      throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "not a directory of Monte Carlo runs files");
+    }
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(inputs.montecarlo_dir)) {
+      if (entry.path().extension() == ".csv") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "holds no runs files (*.csv)");
+    for (const std::string& path : files) {
+      CampaignResults c;
+      c.file = simulation::read_runs_file(path);
+      if (c.file.shard.count != 1) {
+        throw InputError(path, 2, "shard",
+                         "is one shard of a campaign: merge the shards with 'aerobat montecarlo-merge' first",
+                         std::to_string(c.file.shard.index) + "/" + std::to_string(c.file.shard.count));
+      }
+      c.name = fs::path(path).stem().string();
+      const std::string& line = c.file.campaign_line;
+      const std::size_t at = line.find("scenario=") + 9;
+      c.scenario = line.substr(at, line.find(';', at) - at);
+      c.spec = simulation::spec_from_campaign_line(line, path);
+      c.summary = simulation::summarise(c.file.runs, c.spec);
+      results.campaigns.push_back(std::move(c));
+    }
+  }
+  return results;
+}
+
+void add_closed_loop_summary(const ClosedLoopResults& results, ReportWriter& writer) {
+  if (results.empty()) return;
   writer.heading(2, "Headline");
   std::string text;
-  if (!inputs.compare_dir.empty()) {
-    const std::vector<Metric> metrics = read_metrics(inputs.compare_dir + "/metrics.csv");
+  if (!results.comparison.empty()) {
+    const std::vector<simulation::CompareRow>& metrics = results.comparison;
     // Per plant and look-up rule, over the nominal runs: which flew (RMS error), which diverged (when).
     auto g3 = [](double v) {
       char b[32];
@@ -542,20 +479,20 @@ void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& write
       return std::string(b);
     };
     std::vector<std::string> lookups;
-    for (const Metric& m : metrics) add_unique(lookups, m.lookup);
+    for (const simulation::CompareRow& m : metrics) add_unique(lookups, m.lookup);
     for (const std::string& plant : kPlantOrder) {
       std::string line;
       for (const std::string& lookup : lookups) {
         std::string flown, diverged;
         std::size_t runs = 0, ok = 0;
-        for (const Metric& m : metrics) {
+        for (const simulation::CompareRow& m : metrics) {
           if (m.plant != plant || m.lookup != lookup || m.option != "nominal") continue;
           ++runs;
-          if (m.diverged) {
-            diverged += std::string(diverged.empty() ? "" : ", ") + m.scenario + " at " + g3(m.diverged_at_s) + " s";
+          if (m.summary.result.diverged) {
+            diverged += std::string(diverged.empty() ? "" : ", ") + m.scenario + " at " + g3(m.summary.result.diverged_at_s) + " s";
           } else {
             ++ok;
-            flown += std::string(flown.empty() ? "" : ", ") + m.scenario + " " + g3(m.rms_m) + " m";
+            flown += std::string(flown.empty() ? "" : ", ") + m.scenario + " " + g3(m.summary.rms_position_error_m) + " m";
           }
         }
         if (runs == 0) continue;
@@ -566,10 +503,10 @@ void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& write
       if (!line.empty()) text += "- **" + plant + " plant**, nominal: " + line + ".\n";
     }
     std::size_t ff = 0, ff_flown = 0;
-    for (const Metric& m : metrics) {
+    for (const simulation::CompareRow& m : metrics) {
       if (m.option == "feedforward" && m.plant == "finite_section_no_omega") {
         ++ff;
-        ff_flown += !m.diverged;
+        ff_flown += !m.summary.result.diverged;
       }
     }
     if (ff) {
@@ -577,63 +514,44 @@ void add_closed_loop_summary(const ClosedLoopInputs& inputs, ReportWriter& write
               std::to_string(ff) + " runs on the finite-section plant without the w x p term are flown.\n";
     }
   }
-  if (!inputs.montecarlo_dir.empty() && fs::is_directory(inputs.montecarlo_dir)) {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(inputs.montecarlo_dir)) {
-      if (entry.path().extension() == ".csv") files.push_back(entry.path().string());
-    }
-    std::sort(files.begin(), files.end());
-    for (const std::string& f : files) {
-      const simulation::RunsFile file = simulation::read_runs_file(f);
-      const simulation::MonteCarloSummary s =
-          simulation::summarise(file.runs, simulation::spec_from_campaign_line(file.campaign_line, f));
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "- Monte Carlo %s: %zu of %zu runs succeeded (%.1f %%, 95 %% interval %.1f-%.1f %%), %zu diverged.\n",
-                    fs::path(f).stem().string().c_str(), s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower,
-                    100 * s.wilson_upper, s.diverged);
-      text += line;
-    }
+  for (const CampaignResults& c : results.campaigns) {
+    const simulation::MonteCarloSummary& s = c.summary;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "- Monte Carlo %s: %zu of %zu runs succeeded (%.1f %%, 95 %% interval %.1f-%.1f %%), %zu diverged.\n",
+                  c.name.c_str(), s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower, 100 * s.wilson_upper,
+                  s.diverged);
+    text += line;
   }
   writer.paragraph(text + "\nDetails, figures and every number's data are in the sections below.");
 }
 
-void add_closed_loop_sections(const ClosedLoopInputs& inputs, ReportWriter& writer) {
-  if (!inputs.compare_dir.empty()) {
-    const std::string metrics_path = inputs.compare_dir + "/metrics.csv";
-    const std::vector<Metric> metrics = read_metrics(metrics_path);
+void add_closed_loop_sections(const ClosedLoopResults& results, ReportWriter& writer) {
+  if (!results.comparison.empty()) {
+    const std::vector<simulation::CompareRow>& metrics = results.comparison;
     writer.heading(2, "Model fidelity in closed loop");
     writer.paragraph("What the simple model's idealisation costs a controller designed on it: the same controller, "
                      "gains and trajectories, flown on plants of increasing fidelity. Source: `aerobat compare` "
                      "(its metrics.csv and logs/).");
     add_fidelity_tables(metrics, writer);
-    const std::string logs = inputs.compare_dir + "/logs";
-    if (fs::is_directory(logs)) {
+    const std::string& logs = results.logs_dir;
+    if (!logs.empty()) {
       writer.heading(3, "Trajectories");
       add_trajectories(metrics, logs, writer);
       writer.heading(3, "Angular acceleration in hover");
       add_hover_angular_acceleration(metrics, logs, writer);
       writer.heading(3, "Error histories");
       add_error_histories(metrics, logs, writer);
-      if (!inputs.planform_path.empty()) add_replays(metrics, logs, inputs.planform_path, writer);
+      if (!results.planform_path.empty()) add_replays(metrics, logs, results.planform_path, writer);
     } else {
       writer.paragraph("(The comparison was run with --no-logs: no figures.)");
     }
   }
-  if (!inputs.montecarlo_dir.empty()) {
-    std::vector<std::string> files;
-    if (!fs::is_directory(inputs.montecarlo_dir)) {
-      throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "not a directory of Monte Carlo runs files");
-    }
-    for (const auto& entry : fs::directory_iterator(inputs.montecarlo_dir)) {
-      if (entry.path().extension() == ".csv") files.push_back(entry.path().string());
-    }
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(inputs.montecarlo_dir, 0, "--montecarlo", "holds no runs files (*.csv)");
+  if (!results.campaigns.empty()) {
     writer.heading(2, "Monte Carlo robustness");
     writer.paragraph("Random initial errors, plant-parameter errors and sensor noise around a scenario, flown by the "
                      "nominal controller. Source: `aerobat montecarlo` runs files (one campaign each).");
-    for (const std::string& f : files) add_monte_carlo_campaign(f, writer);
+    for (const CampaignResults& c : results.campaigns) add_monte_carlo_campaign(c, writer);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "aerobat/simulation/compare.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 
 namespace aerobat::simulation {
@@ -50,8 +52,13 @@ PlantKind parse_plant(const std::string& name, const std::string& field) {
                    "unknown plant (known: simple, finite_section, finite_section_no_omega, finite_section_no_wake)", name);
 }
 
+std::string comparison_label(const std::string& scenario, const std::string& lookup, const std::string& plant,
+                             const std::string& option) {
+  return scenario + "." + lookup + "." + plant + "." + option;
+}
+
 std::string CompareCase::label() const {
-  return scenario.name + "." + scenario.lookup + "." + to_string(scenario.plant) + "." + to_string(option);
+  return comparison_label(scenario.name, scenario.lookup, to_string(scenario.plant), to_string(option));
 }
 
 std::vector<CompareCase> expand_comparison(const std::vector<Scenario>& scenarios, const std::vector<std::string>& lookups,
@@ -128,7 +135,7 @@ std::string outcome(const RunSummary& s) {
 
 std::string comparison_csv(const std::vector<CompareRow>& rows) {
   std::ostringstream os;
-  os << "scenario,trajectory,lookup,plant,option,duration_s,diverged,diverged_at_s,rms_position_error_m,"
+  os << "scenario,trajectory,lookup,plant,option,duration_s,dt_s,transient_s,diverged,diverged_at_s,rms_position_error_m,"
         "max_position_error_m,rms_position_error_after_transient_m,max_position_error_after_transient_m,"
         "max_attitude_error_deg,peak_angular_rate_radps,peak_angular_acceleration_radps2,"
         "peak_angular_acceleration_in_hover_radps2,peak_moment_Nm,peak_thrust_N,thrust_saturated_s,"
@@ -137,9 +144,9 @@ std::string comparison_csv(const std::vector<CompareRow>& rows) {
     const RunSummary& s = r.summary;
     char buffer[1024];
     std::snprintf(buffer, sizeof buffer,
-                  "%s,%s,%s,%s,%s,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%ld,",
+                  "%s,%s,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%ld,",
                   r.scenario.c_str(), r.trajectory.c_str(), r.lookup.c_str(), r.plant.c_str(), r.option.c_str(),
-                  r.duration_s, s.result.diverged ? 1 : 0, s.result.diverged ? s.result.diverged_at_s : 0.0,
+                  r.duration_s, r.dt_s, r.transient_s, s.result.diverged ? 1 : 0, s.result.diverged ? s.result.diverged_at_s : 0.0,
                   s.rms_position_error_m, s.max_position_error_m, s.rms_position_error_after_transient_m,
                   s.max_position_error_after_transient_m, s.max_attitude_error_rad * kRadToDeg,
                   s.peak_angular_rate_radps, s.peak_angular_acceleration_radps2,
@@ -152,6 +159,45 @@ std::string comparison_csv(const std::vector<CompareRow>& rows) {
     os << buffer << '"' << reason << "\"\n";
   }
   return os.str();
+}
+
+std::vector<CompareRow> read_comparison_csv(const std::string& path) {
+  const io::CsvFile csv(path);
+  const auto c = [&](const char* name) { return csv.column(name); };
+  std::vector<CompareRow> rows;
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    CompareRow row;
+    row.scenario = csv.text(r, c("scenario"));
+    row.trajectory = csv.text(r, c("trajectory"));
+    row.lookup = csv.text(r, c("lookup"));
+    row.plant = csv.text(r, c("plant"));
+    row.option = csv.text(r, c("option"));
+    row.duration_s = csv.number(r, c("duration_s"));
+    row.dt_s = csv.number(r, c("dt_s"));
+    row.transient_s = csv.number(r, c("transient_s"));
+    RunSummary& s = row.summary;
+    s.result.diverged = csv.number(r, c("diverged")) != 0.0;
+    s.result.diverged_at_s = csv.number(r, c("diverged_at_s"));
+    s.result.reason = csv.text(r, c("divergence_reason"));
+    s.rms_position_error_m = csv.number(r, c("rms_position_error_m"));
+    s.max_position_error_m = csv.number(r, c("max_position_error_m"));
+    s.rms_position_error_after_transient_m = csv.number(r, c("rms_position_error_after_transient_m"));
+    s.max_position_error_after_transient_m = csv.number(r, c("max_position_error_after_transient_m"));
+    s.max_attitude_error_rad = csv.number(r, c("max_attitude_error_deg")) / kRadToDeg;
+    s.peak_angular_rate_radps = csv.number(r, c("peak_angular_rate_radps"));
+    s.peak_angular_acceleration_radps2 = csv.number(r, c("peak_angular_acceleration_radps2"));
+    s.peak_angular_acceleration_in_hover_radps2 = csv.number(r, c("peak_angular_acceleration_in_hover_radps2"));
+    s.peak_moment_Nm = csv.number(r, c("peak_moment_Nm"));
+    s.peak_thrust_N = csv.number(r, c("peak_thrust_N"));
+    s.thrust_saturated_s = csv.number(r, c("thrust_saturated_s"));
+    s.moment_saturated_s = csv.number(r, c("moment_saturated_s"));
+    s.infeasible_lookup_s = csv.number(r, c("infeasible_lookup_s"));
+    s.fallback_steps = row.dt_s > 0 ? std::lround(csv.number(r, c("fallback_lookup_s")) / row.dt_s) : 0;
+    s.lyapunov_increases = std::lround(csv.number(r, c("lyapunov_increases")));
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) throw InputError(path, 0, "", "no runs in the metrics file");
+  return rows;
 }
 
 std::string comparison_markdown(const std::vector<CompareRow>& rows) {

@@ -1,4 +1,5 @@
-// The one CSV line splitter of the readers (flight logs, replays, the report's inputs, runs files).
+// CSV reading shared by the readers: the line splitter (flight logs, runs files, everything below) and a
+// small table with named columns (the comparison's metrics and logs, read back by the report).
 #pragma once
 
 #include <string>
@@ -10,5 +11,29 @@ namespace aerobat::io {
 /// hold commas, and "" inside quotes is one quote. A trailing comma gives a last, empty cell. The line
 /// must not hold its line end; an empty line gives no cells.
 std::vector<std::string> split_csv_line(const std::string& line);
+
+/// A whole CSV file: lines starting with '#' and empty lines skipped, the first other line the header,
+/// every row checked to have the header's cell count.
+class CsvFile {
+ public:
+  /// @throws InputError naming the file (and line) if it cannot be read, has no header, or a row has
+  ///         the wrong number of cells.
+  explicit CsvFile(std::string path);
+  std::size_t size() const { return rows_.size(); }
+  /// The index of a column. @throws InputError naming the file, the header's line and the column.
+  std::size_t column(const std::string& name) const;
+  const std::string& text(std::size_t row, std::size_t column) const { return rows_[row][column]; }
+  /// A cell as a number (nan and inf accepted, as the writers print them).
+  /// @throws InputError naming the file, line, column and cell if it is not a number.
+  double number(std::size_t row, std::size_t column) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int header_line_ = 0;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+  std::vector<int> lines_;
+};
 
 }  // namespace aerobat::io

@@ -42,10 +42,15 @@ std::vector<CompareCase> expand_comparison(const std::vector<Scenario>& scenario
                                            const std::vector<PlantKind>& plants,
                                            const std::vector<CompareOption>& options, const CompareSettings& settings);
 
+/// "<scenario>.<lookup>.<plant>.<option>": a run's name, and the file stem of its log.
+std::string comparison_label(const std::string& scenario, const std::string& lookup, const std::string& plant,
+                             const std::string& option);
+
 struct CompareRow {
   std::string scenario, trajectory, lookup, plant, option;
   double duration_s = 0.0, dt_s = 0.0, transient_s = 0.0;
   RunSummary summary;
+  std::string label() const { return comparison_label(scenario, lookup, plant, option); }
 };
 
 /// Runs the cases on `threads` threads; results in case order whatever the thread count. Writes each
@@ -58,6 +63,11 @@ std::vector<CompareRow> run_comparison(const std::vector<CompareCase>& cases, un
 /// The metrics table as CSV (header, then one row per run) and as a Markdown table. Deterministic:
 /// wall-clock figures are left out.
 std::string comparison_csv(const std::vector<CompareRow>& rows);
+/// The rows of a metrics.csv written by comparison_csv, read back (for the report). The wall-clock
+/// fields and the step count of each summary are not in the file and stay zero.
+/// @throws InputError naming the file, line and column for a missing column or a bad number, or if
+///         the file holds no runs.
+std::vector<CompareRow> read_comparison_csv(const std::string& path);
 std::string comparison_markdown(const std::vector<CompareRow>& rows);
 /// "ok" or "diverged at 2.41 s (position error 50.1 m > 50 m)".
 std::string outcome(const RunSummary& summary);
