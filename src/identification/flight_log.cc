@@ -16,6 +16,7 @@ namespace {
 const char* const kRequired[] = {"t_s",     "x_m",     "y_m",     "z_m",     "qw",          "qx",
                                  "qy",      "qz",      "u_B_mps", "v_B_mps", "w_B_mps",     "p_radps",
                                  "q_radps", "r_radps", "thrust_N", "moment_x_Nm", "moment_y_Nm", "moment_z_Nm"};
+static_assert(sizeof kRequired / sizeof kRequired[0] == 18, "parse_flight_log reads these as slots 0-17");
 
 void read_provenance(const std::string& line, FlightLog& log) {
   const auto field = [&](const std::string& key) -> std::string {
@@ -66,10 +67,17 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
   const bool has_accel = column.count("ax_B_mps2") && column.count("ay_B_mps2") && column.count("az_B_mps2");
   log.has_thrust_polynomial = has_rate;
 
+  // The columns read from every row, in slots: kRequired's order first, then the optional groups.
   std::vector<std::string> used(std::begin(kRequired), std::end(kRequired));
+  const std::size_t rate_slot = used.size();
   if (has_rate) used.insert(used.end(), {"thrust_rate_Nps", "thrust_ddot_Nps2"});
+  const std::size_t accel_slot = used.size();
   if (has_accel) used.insert(used.end(), {"ax_B_mps2", "ay_B_mps2", "az_B_mps2"});
+  const std::size_t extra_slot = used.size();
   used.insert(used.end(), options.extra_columns.begin(), options.extra_columns.end());
+  std::vector<std::size_t> used_cell;
+  for (const std::string& name : used) used_cell.push_back(static_cast<std::size_t>(column[name]));
+  std::vector<double> v(used.size());  // this row's values, by slot
   std::vector<int> used_line;
   while (std::getline(in, line)) {
     ++line_number;
@@ -80,44 +88,44 @@ FlightLog parse_flight_log(const std::string& text, const std::string& source, c
       throw InputError(source, line_number, "", "expected " + std::to_string(header.size()) + " columns",
                        std::to_string(cells.size()));
     }
-    std::unordered_map<std::string, double> v;
     bool nan_row = false;
-    for (const std::string& name : used) {
-      const std::string& cell = cells[static_cast<std::size_t>(column[name])];
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const std::string& cell = cells[used_cell[k]];
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || end != cell.c_str() + cell.size()) throw InputError(source, line_number, name, "not a number", cell);
+      if (cell.empty() || end != cell.c_str() + cell.size()) throw InputError(source, line_number, used[k], "not a number", cell);
       if (!std::isfinite(x)) {
         if (!options.drop_nan_rows) {
-          throw InputError(source, line_number, name, "non-finite value (pass --drop-nan to drop such rows)", cell);
+          throw InputError(source, line_number, used[k], "non-finite value (pass --drop-nan to drop such rows)", cell);
         }
         nan_row = true;
       }
-      v[name] = x;
+      v[k] = x;
     }
     if (nan_row) {
       ++log.dropped_rows;
       continue;
     }
-    if (!log.t_s.empty() && !(v["t_s"] > log.t_s.back())) {
+    // Slots 0-17 are kRequired: t, x y z, qw qx qy qz, u v w, p q r, thrust, moment x y z.
+    if (!log.t_s.empty() && !(v[0] > log.t_s.back())) {
       throw InputError(source, line_number, "t_s", "time must increase strictly (previous " + std::to_string(log.t_s.back()) + " s)",
-                       cells[static_cast<std::size_t>(column["t_s"])]);
+                       cells[used_cell[0]]);
     }
     dynamics::RigidBodyState s;
-    s.p_I_m = {v["x_m"], v["y_m"], v["z_m"]};
-    const Eigen::Quaterniond q(v["qw"], v["qx"], v["qy"], v["qz"]);
+    s.p_I_m = {v[1], v[2], v[3]};
+    const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
     if (!(std::abs(q.norm() - 1.0) < 1e-3)) throw InputError(source, line_number, "qw..qz", "quaternion is not of unit norm", std::to_string(q.norm()));
     s.q_IB = q.normalized();
-    s.v_B_mps = {v["u_B_mps"], v["v_B_mps"], v["w_B_mps"]};
-    s.w_B_radps = {v["p_radps"], v["q_radps"], v["r_radps"]};
-    log.t_s.push_back(v["t_s"]);
+    s.v_B_mps = {v[8], v[9], v[10]};
+    s.w_B_radps = {v[11], v[12], v[13]};
+    log.t_s.push_back(v[0]);
     log.state.push_back(s);
-    log.thrust_N.push_back(v["thrust_N"]);
-    log.thrust_rate_Nps.push_back(has_rate ? v["thrust_rate_Nps"] : 0.0);
-    log.thrust_ddot_Nps2.push_back(has_rate ? v["thrust_ddot_Nps2"] : 0.0);
-    log.moment_B_Nm.emplace_back(v["moment_x_Nm"], v["moment_y_Nm"], v["moment_z_Nm"]);
-    if (has_accel) log.specific_force_B_mps2.emplace_back(v["ax_B_mps2"], v["ay_B_mps2"], v["az_B_mps2"]);
-    for (std::size_t k = 0; k < options.extra_columns.size(); ++k) log.extra[k].push_back(v[options.extra_columns[k]]);
+    log.thrust_N.push_back(v[14]);
+    log.thrust_rate_Nps.push_back(has_rate ? v[rate_slot] : 0.0);
+    log.thrust_ddot_Nps2.push_back(has_rate ? v[rate_slot + 1] : 0.0);
+    log.moment_B_Nm.emplace_back(v[15], v[16], v[17]);
+    if (has_accel) log.specific_force_B_mps2.emplace_back(v[accel_slot], v[accel_slot + 1], v[accel_slot + 2]);
+    for (std::size_t k = 0; k < options.extra_columns.size(); ++k) log.extra[k].push_back(v[extra_slot + k]);
     used_line.push_back(line_number);
   }
   if (log.size() < 10) throw InputError(source, line_number, "", "needs at least 10 rows of data", std::to_string(log.size()));
