@@ -56,6 +56,8 @@ struct CompareRow {
 /// Runs the cases on `threads` threads; results in case order whatever the thread count. Writes each
 /// run's log to `<log_dir>/<label>.csv` (every `log_every`-th step) when `log_dir` is not empty.
 /// A diverging run is a result, not an error.
+/// @throws InputError if a scenario's planform or coefficients file is bad (before any run starts) or a
+///         log cannot be written; the first error of any run is rethrown after the others have stopped.
 std::vector<CompareRow> run_comparison(const std::vector<CompareCase>& cases, unsigned threads,
                                        const std::string& log_dir = "", int log_every = 10,
                                        const ProgressCallback& progress = {});

@@ -56,7 +56,11 @@ struct MonteCarloRun {
 /// The draws of run `index` (outcome fields left empty): a pure function of (spec, index).
 MonteCarloRun draw_run(const MonteCarloSpec& spec, std::size_t index);
 
-/// Runs the shard's part of the campaign on `threads` threads; results ordered by run index.
+/// Runs the shard's part of the campaign on `threads` threads; results ordered by run index. A
+/// diverging run is a failed run, not an error.
+/// @throws InputError naming the scenario file and field if the run ends before its transient_s (success
+///         could not be judged), if noise is asked of a controller run at every RK stage, or if the
+///         scenario's planform or coefficients file is bad.
 std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,
                                            unsigned threads, const ProgressCallback& progress = {});
 
@@ -96,6 +100,7 @@ struct MonteCarloSummary {
   std::vector<SuccessBin> by_position, by_velocity, by_attitude, by_combined;  ///< combined: max of the three normalised
   double max_position_error_m = 0.0, max_velocity_error_mps = 0.0, max_attitude_error_rad = 0.0;
 };
+/// Bins are equal fifths (for bins = 5) of [0, max] of each error kind; a kind whose max is 0 is not binned.
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs, const MonteCarloSpec& spec, int bins = 5);
 /// Wilson score interval at 95 % for k successes in n trials.
 void wilson_interval(std::size_t k, std::size_t n, double& lower, double& upper);
@@ -103,6 +108,7 @@ void wilson_interval(std::size_t k, std::size_t n, double& lower, double& upper)
 std::string summary_markdown(const MonteCarloSummary& summary);
 
 /// The spec as recorded in a runs file's campaign line (so a merge or a report can rebuild the bins).
+/// @throws InputError naming `path`, line 1 and the key for a missing key or a value that is not a number.
 MonteCarloSpec spec_from_campaign_line(const std::string& line, const std::string& path);
 
 }  // namespace aerobat::simulation
