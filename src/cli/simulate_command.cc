@@ -23,10 +23,7 @@ int run_simulate(const SimulateArgs& a, std::ostream& out, std::ostream& err) {
   (void)err;
   simulation::Scenario scenario = simulation::load_scenario(a.scenario);
   if (!a.lookup.empty()) scenario.lookup = a.lookup;
-  if (a.plant == "simple") scenario.plant = simulation::PlantKind::kSimple;
-  if (a.plant == "finite_section") scenario.plant = simulation::PlantKind::kFiniteSection;
-  if (a.plant == "finite_section_no_omega") scenario.plant = simulation::PlantKind::kFiniteSectionNoOmega;
-  if (a.plant == "finite_section_no_wake") scenario.plant = simulation::PlantKind::kFiniteSectionNoWake;
+  if (!a.plant.empty()) scenario.plant = simulation::parse_plant(a.plant, "--plant");
   std::ostringstream log;
   const simulation::RunSummary s = simulation::run_scenario(scenario, a.no_log ? nullptr : &log);
   const std::string path = a.output.empty() ? scenario.name + ".csv" : a.output;

@@ -43,15 +43,6 @@ CompareOption parse_compare_option(const std::string& name, const std::string& f
   throw InputError("", 0, field, "unknown option (known: nominal, saturation, noise, feedforward)", name);
 }
 
-PlantKind parse_plant(const std::string& name, const std::string& field) {
-  for (PlantKind p : {PlantKind::kSimple, PlantKind::kFiniteSection, PlantKind::kFiniteSectionNoOmega,
-                      PlantKind::kFiniteSectionNoWake}) {
-    if (name == to_string(p)) return p;
-  }
-  throw InputError("", 0, field,
-                   "unknown plant (known: simple, finite_section, finite_section_no_omega, finite_section_no_wake)", name);
-}
-
 std::string comparison_label(const std::string& scenario, const std::string& lookup, const std::string& plant,
                              const std::string& option) {
   return scenario + "." + lookup + "." + plant + "." + option;

@@ -155,6 +155,15 @@ const char* to_string(PlantKind kind) {
   return "unknown";
 }
 
+PlantKind parse_plant(const std::string& name, const std::string& field) {
+  for (PlantKind p : {PlantKind::kSimple, PlantKind::kFiniteSection, PlantKind::kFiniteSectionNoOmega,
+                      PlantKind::kFiniteSectionNoWake}) {
+    if (name == to_string(p)) return p;
+  }
+  throw InputError("", 0, field,
+                   "unknown plant (known: simple, finite_section, finite_section_no_omega, finite_section_no_wake)", name);
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& source) {
   const yaml::Field root(yaml::load_document(text, source, "scenario", "a scenario file"), "", source);
   const yaml::Map m(root, {"scenario", "planform", "coefficients", "plant", "lookup", "trajectory", "controller",

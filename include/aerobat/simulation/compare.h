@@ -27,7 +27,6 @@ enum class CompareOption { kNominal, kSaturation, kNoise, kFeedforward };
 const char* to_string(CompareOption option);
 /// @throws InputError naming `field` and the value for an unknown name.
 CompareOption parse_compare_option(const std::string& name, const std::string& field);
-PlantKind parse_plant(const std::string& name, const std::string& field);
 
 /// One run of the comparison: the scenario with its plant, look-up rule and option applied.
 struct CompareCase {

@@ -100,7 +100,7 @@ struct MonteCarloSummary {
   std::vector<SuccessBin> by_position, by_velocity, by_attitude, by_combined;  ///< combined: max of the three normalised
   double max_position_error_m = 0.0, max_velocity_error_mps = 0.0, max_attitude_error_rad = 0.0;
 };
-/// Bins are equal fifths (for bins = 5) of [0, max] of each error kind; a kind whose max is 0 is not binned.
+/// Each error kind's [0, max] is split into `bins` equal bins; a kind whose max is 0 is not binned.
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs, const MonteCarloSpec& spec, int bins = 5);
 /// Wilson score interval at 95 % for k successes in n trials.
 void wilson_interval(std::size_t k, std::size_t n, double& lower, double& upper);

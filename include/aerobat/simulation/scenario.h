@@ -17,6 +17,8 @@ namespace aerobat::simulation {
 
 enum class PlantKind { kSimple, kFiniteSection, kFiniteSectionNoOmega, kFiniteSectionNoWake };
 const char* to_string(PlantKind kind);
+/// The plant named as to_string names it. @throws InputError naming `field` and the name if unknown.
+PlantKind parse_plant(const std::string& name, const std::string& field);
 
 struct Scenario {
   std::string name;
