@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <utility>
 
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
@@ -124,67 +125,105 @@ std::string outcome(const RunSummary& s) {
   return buffer;
 }
 
+namespace {
+
+/// metrics.csv's columns between the five names and the quoted reason: one table for the writer and
+/// the reader, so a column cannot be written and not read (or the other way round).
+struct NumberColumn {
+  const char* name;
+  bool integer;  ///< printed without a fraction
+  double (*get)(const CompareRow&);
+  void (*set)(CompareRow&, double);  ///< called in table order, so fallback_lookup_s can use dt_s
+};
+
+const NumberColumn kNumberColumns[] = {
+    {"duration_s", false, [](const CompareRow& r) { return r.duration_s; }, [](CompareRow& r, double v) { r.duration_s = v; }},
+    {"dt_s", false, [](const CompareRow& r) { return r.dt_s; }, [](CompareRow& r, double v) { r.dt_s = v; }},
+    {"transient_s", false, [](const CompareRow& r) { return r.transient_s; },
+     [](CompareRow& r, double v) { r.transient_s = v; }},
+    {"diverged", true, [](const CompareRow& r) { return r.summary.result.diverged ? 1.0 : 0.0; },
+     [](CompareRow& r, double v) { r.summary.result.diverged = v != 0.0; }},
+    {"diverged_at_s", false,
+     [](const CompareRow& r) { return r.summary.result.diverged ? r.summary.result.diverged_at_s : 0.0; },
+     [](CompareRow& r, double v) { r.summary.result.diverged_at_s = v; }},
+    {"rms_position_error_m", false, [](const CompareRow& r) { return r.summary.rms_position_error_m; },
+     [](CompareRow& r, double v) { r.summary.rms_position_error_m = v; }},
+    {"max_position_error_m", false, [](const CompareRow& r) { return r.summary.max_position_error_m; },
+     [](CompareRow& r, double v) { r.summary.max_position_error_m = v; }},
+    {"rms_position_error_after_transient_m", false,
+     [](const CompareRow& r) { return r.summary.rms_position_error_after_transient_m; },
+     [](CompareRow& r, double v) { r.summary.rms_position_error_after_transient_m = v; }},
+    {"max_position_error_after_transient_m", false,
+     [](const CompareRow& r) { return r.summary.max_position_error_after_transient_m; },
+     [](CompareRow& r, double v) { r.summary.max_position_error_after_transient_m = v; }},
+    {"max_attitude_error_deg", false, [](const CompareRow& r) { return r.summary.max_attitude_error_rad * kRadToDeg; },
+     [](CompareRow& r, double v) { r.summary.max_attitude_error_rad = v / kRadToDeg; }},
+    {"peak_angular_rate_radps", false, [](const CompareRow& r) { return r.summary.peak_angular_rate_radps; },
+     [](CompareRow& r, double v) { r.summary.peak_angular_rate_radps = v; }},
+    {"peak_angular_acceleration_radps2", false,
+     [](const CompareRow& r) { return r.summary.peak_angular_acceleration_radps2; },
+     [](CompareRow& r, double v) { r.summary.peak_angular_acceleration_radps2 = v; }},
+    {"peak_angular_acceleration_in_hover_radps2", false,
+     [](const CompareRow& r) { return r.summary.peak_angular_acceleration_in_hover_radps2; },
+     [](CompareRow& r, double v) { r.summary.peak_angular_acceleration_in_hover_radps2 = v; }},
+    {"peak_moment_Nm", false, [](const CompareRow& r) { return r.summary.peak_moment_Nm; },
+     [](CompareRow& r, double v) { r.summary.peak_moment_Nm = v; }},
+    {"peak_thrust_N", false, [](const CompareRow& r) { return r.summary.peak_thrust_N; },
+     [](CompareRow& r, double v) { r.summary.peak_thrust_N = v; }},
+    {"thrust_saturated_s", false, [](const CompareRow& r) { return r.summary.thrust_saturated_s; },
+     [](CompareRow& r, double v) { r.summary.thrust_saturated_s = v; }},
+    {"moment_saturated_s", false, [](const CompareRow& r) { return r.summary.moment_saturated_s; },
+     [](CompareRow& r, double v) { r.summary.moment_saturated_s = v; }},
+    {"infeasible_lookup_s", false, [](const CompareRow& r) { return r.summary.infeasible_lookup_s; },
+     [](CompareRow& r, double v) { r.summary.infeasible_lookup_s = v; }},
+    {"fallback_lookup_s", false, [](const CompareRow& r) { return static_cast<double>(r.summary.fallback_steps) * r.dt_s; },
+     [](CompareRow& r, double v) { r.summary.fallback_steps = r.dt_s > 0 ? std::lround(v / r.dt_s) : 0; }},
+    {"lyapunov_increases", true, [](const CompareRow& r) { return static_cast<double>(r.summary.lyapunov_increases); },
+     [](CompareRow& r, double v) { r.summary.lyapunov_increases = std::lround(v); }},
+};
+
+/// The text columns before the numbers; the reason (quoted) comes after them.
+const char* const kNameColumns[] = {"scenario", "trajectory", "lookup", "plant", "option"};
+const std::string& name_field(const CompareRow& r, int i) {
+  const std::string* fields[] = {&r.scenario, &r.trajectory, &r.lookup, &r.plant, &r.option};
+  return *fields[i];
+}
+std::string& name_field(CompareRow& r, int i) { return const_cast<std::string&>(name_field(std::as_const(r), i)); }
+
+}  // namespace
+
 std::string comparison_csv(const std::vector<CompareRow>& rows) {
   std::ostringstream os;
-  os << "scenario,trajectory,lookup,plant,option,duration_s,dt_s,transient_s,diverged,diverged_at_s,rms_position_error_m,"
-        "max_position_error_m,rms_position_error_after_transient_m,max_position_error_after_transient_m,"
-        "max_attitude_error_deg,peak_angular_rate_radps,peak_angular_acceleration_radps2,"
-        "peak_angular_acceleration_in_hover_radps2,peak_moment_Nm,peak_thrust_N,thrust_saturated_s,"
-        "moment_saturated_s,infeasible_lookup_s,fallback_lookup_s,lyapunov_increases,divergence_reason\n";
+  for (const char* name : kNameColumns) os << name << ',';
+  for (const NumberColumn& c : kNumberColumns) os << c.name << ',';
+  os << "divergence_reason\n";
   for (const CompareRow& r : rows) {
-    const RunSummary& s = r.summary;
-    char buffer[1024];
-    std::snprintf(buffer, sizeof buffer,
-                  "%s,%s,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%ld,",
-                  r.scenario.c_str(), r.trajectory.c_str(), r.lookup.c_str(), r.plant.c_str(), r.option.c_str(),
-                  r.duration_s, r.dt_s, r.transient_s, s.result.diverged ? 1 : 0, s.result.diverged ? s.result.diverged_at_s : 0.0,
-                  s.rms_position_error_m, s.max_position_error_m, s.rms_position_error_after_transient_m,
-                  s.max_position_error_after_transient_m, s.max_attitude_error_rad * kRadToDeg,
-                  s.peak_angular_rate_radps, s.peak_angular_acceleration_radps2,
-                  s.peak_angular_acceleration_in_hover_radps2, s.peak_moment_Nm, s.peak_thrust_N, s.thrust_saturated_s,
-                  s.moment_saturated_s, s.infeasible_lookup_s, static_cast<double>(s.fallback_steps) * r.dt_s,
-                  s.lyapunov_increases);
+    for (int i = 0; i < 5; ++i) os << name_field(r, i) << ',';
+    for (const NumberColumn& c : kNumberColumns) {
+      char cell[40];
+      std::snprintf(cell, sizeof cell, c.integer ? "%.0f" : "%.6g", c.get(r));
+      os << cell << ',';
+    }
     // The reason is free text: quoted, with any quote doubled (RFC 4180).
-    std::string reason = s.result.reason;
+    std::string reason = r.summary.result.reason;
     for (std::size_t p = reason.find('"'); p != std::string::npos; p = reason.find('"', p + 2)) reason.insert(p, "\"");
-    os << buffer << '"' << reason << "\"\n";
+    os << '"' << reason << "\"\n";
   }
   return os.str();
 }
 
 std::vector<CompareRow> read_comparison_csv(const std::string& path) {
   const io::CsvFile csv(path);
-  const auto c = [&](const char* name) { return csv.column(name); };
+  std::vector<std::size_t> name_index, number_index;
+  for (const char* name : kNameColumns) name_index.push_back(csv.column(name));
+  for (const NumberColumn& c : kNumberColumns) number_index.push_back(csv.column(c.name));
+  const std::size_t reason_index = csv.column("divergence_reason");
   std::vector<CompareRow> rows;
   for (std::size_t r = 0; r < csv.size(); ++r) {
     CompareRow row;
-    row.scenario = csv.text(r, c("scenario"));
-    row.trajectory = csv.text(r, c("trajectory"));
-    row.lookup = csv.text(r, c("lookup"));
-    row.plant = csv.text(r, c("plant"));
-    row.option = csv.text(r, c("option"));
-    row.duration_s = csv.number(r, c("duration_s"));
-    row.dt_s = csv.number(r, c("dt_s"));
-    row.transient_s = csv.number(r, c("transient_s"));
-    RunSummary& s = row.summary;
-    s.result.diverged = csv.number(r, c("diverged")) != 0.0;
-    s.result.diverged_at_s = csv.number(r, c("diverged_at_s"));
-    s.result.reason = csv.text(r, c("divergence_reason"));
-    s.rms_position_error_m = csv.number(r, c("rms_position_error_m"));
-    s.max_position_error_m = csv.number(r, c("max_position_error_m"));
-    s.rms_position_error_after_transient_m = csv.number(r, c("rms_position_error_after_transient_m"));
-    s.max_position_error_after_transient_m = csv.number(r, c("max_position_error_after_transient_m"));
-    s.max_attitude_error_rad = csv.number(r, c("max_attitude_error_deg")) / kRadToDeg;
-    s.peak_angular_rate_radps = csv.number(r, c("peak_angular_rate_radps"));
-    s.peak_angular_acceleration_radps2 = csv.number(r, c("peak_angular_acceleration_radps2"));
-    s.peak_angular_acceleration_in_hover_radps2 = csv.number(r, c("peak_angular_acceleration_in_hover_radps2"));
-    s.peak_moment_Nm = csv.number(r, c("peak_moment_Nm"));
-    s.peak_thrust_N = csv.number(r, c("peak_thrust_N"));
-    s.thrust_saturated_s = csv.number(r, c("thrust_saturated_s"));
-    s.moment_saturated_s = csv.number(r, c("moment_saturated_s"));
-    s.infeasible_lookup_s = csv.number(r, c("infeasible_lookup_s"));
-    s.fallback_steps = row.dt_s > 0 ? std::lround(csv.number(r, c("fallback_lookup_s")) / row.dt_s) : 0;
-    s.lyapunov_increases = std::lround(csv.number(r, c("lyapunov_increases")));
+    for (int i = 0; i < 5; ++i) name_field(row, i) = csv.text(r, name_index[i]);
+    for (std::size_t k = 0; k < number_index.size(); ++k) kNumberColumns[k].set(row, csv.number(r, number_index[k]));
+    row.summary.result.reason = csv.text(r, reason_index);
     rows.push_back(std::move(row));
   }
   if (rows.empty()) throw InputError(path, 0, "", "no runs in the metrics file");
