@@ -1,15 +1,18 @@
-// The controller's copy of the simple force model (control/force_model.h) against three independent
-// answers: the plant's own implementation of the same equations (dynamics::SimpleModel, eqs. 2.7-2.14),
-// central differences of the force, and forward-mode automatic differentiation (ceres::Jet) of the force
-// expression, for the hand-written partial derivatives dF_b/dw and dF_b/dT.
+// The simple model's force law (dynamics/simple_force.h, eqs. 2.7-2.14) as its three users evaluate it:
+// the controller's model (control/force_model.h), the plant (dynamics::SimpleModel) and the
+// identification's output error (identification/shooting.h); and the controller's hand-written partial
+// derivatives dF_b/dw and dF_b/dT against central differences of the force and forward-mode automatic
+// differentiation (ceres::Jet) of the force expression.
 #include <gtest/gtest.h>
-#include <ceres/jet.h>  // lie.h only declares ceres::Jet (its installed header needs no Ceres)
+#include <ceres/jet.h>  // math/scalar.h only declares ceres::Jet (its installed header needs no Ceres)
 
 #include <cmath>
 #include <random>
 
 #include "aerobat/control/force_model.h"
+#include "../src/identification/shooting.h"
 #include "aerobat/dynamics/aero_model.h"
+#include "aerobat/dynamics/simple_force.h"
 
 namespace aerobat::control {
 namespace {
@@ -80,6 +83,55 @@ TEST(ForceModel, ForceEqualsThePlantsSimpleModelAtRandomStates) {
     EXPECT_NEAR(F.z(), W.force_B_N.z(), kSameEquations * (1 + std::abs(F.z())));
     EXPECT_EQ(W.force_B_N.x(), 0.0);
     EXPECT_EQ(W.moment_B_Nm, Vector3d::Zero());
+  }
+}
+
+TEST(ForceModel, TheIdentificationsForceIsTheControllersBitForBitAndItsJetsToRounding) {
+  // Both take the floored speeds of the same law; the identification's constants are its parameters.
+  // With Jets the controller's wake is a Jet expression of a Jet thrust, which Ceres divides by
+  // multiplying with the reciprocal, while the identification's logged thrust is a number: rounding.
+  using J4 = ceres::Jet<double, 4>;
+  const ForceModel m = test_model();
+  identification::shooting::Model model;
+  model.rho_A = m.air_density_kg_m3 * m.disc_area_m2;
+  // Room for the optional terms' parameters, which this model leaves off.
+  const double theta[8] = {m.k.k_h_kg_m, m.k.k_hp_kg_m, m.k.k_v_kg_m, m.k.k_vp_kg_m, 1.0, 0.0, 0.0, 0.0};
+  J4 theta_jet[8];
+  for (int i = 0; i < 8; ++i) theta_jet[i] = J4(theta[i]);
+  for (const State& s : random_states(11, 200)) {
+    double F[3];
+    identification::shooting::body_force(model, s.w.data(), theta, s.T, F);
+    const Vector3d expected = m.force<double>(s.w, s.T);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(F[i], expected[i]) << "component " << i;
+    const J4 v[3] = {J4(s.w.x(), 0), J4(s.w.y(), 1), J4(s.w.z(), 2)};
+    J4 FJ[3];
+    identification::shooting::body_force(model, v, theta_jet, s.T, FJ);
+    const Vec3<J4> expected_jet = m.force<J4>(Vec3<J4>(v[0], v[1], v[2]), J4(s.T));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(FJ[i].a, expected_jet[i].a, kSameEquations * (1 + std::abs(FJ[i].a))) << "component " << i;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(FJ[i].v[k], expected_jet[i].v[k], kSameEquations * (1 + std::abs(FJ[i].v[k])))
+            << "component " << i << ", lane " << k;
+      }
+    }
+  }
+}
+
+TEST(ForceModel, EachPlatesForceIsLinearInItsTwoConstants) {
+  // What the equation-error regressor (identify.cc) relies on: the law at unit constants gives its
+  // columns, and k_1 column_1 + k_2 column_2 is the force to rounding.
+  const ForceModel m = test_model();
+  for (const State& s : random_states(12, 100)) {
+    const dynamics::InPlaneSpeeds<double> speeds =
+        dynamics::in_plane_speeds(s.w, wake_by_hand(m, s.T), dynamics::ExactInPlaneSpeed{});
+    const double h = dynamics::horizontal_plate_force_N(m.k.k_h_kg_m, m.k.k_hp_kg_m, speeds, s.w.z());
+    const double h_columns = m.k.k_h_kg_m * dynamics::horizontal_plate_force_N(1.0, 0.0, speeds, s.w.z()) +
+                             m.k.k_hp_kg_m * dynamics::horizontal_plate_force_N(0.0, 1.0, speeds, s.w.z());
+    const double v = dynamics::vertical_plate_force_N(m.k.k_v_kg_m, m.k.k_vp_kg_m, speeds, s.w.y());
+    const double v_columns = m.k.k_v_kg_m * dynamics::vertical_plate_force_N(1.0, 0.0, speeds, s.w.y()) +
+                             m.k.k_vp_kg_m * dynamics::vertical_plate_force_N(0.0, 1.0, speeds, s.w.y());
+    EXPECT_NEAR(h, h_columns, kSameEquations * (1 + std::abs(h)));
+    EXPECT_NEAR(v, v_columns, kSameEquations * (1 + std::abs(v)));
   }
 }
 

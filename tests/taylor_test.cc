@@ -1,13 +1,13 @@
-// Second-order Taylor arithmetic (control/taylor.h) against derivatives worked out by hand and against
+// Second-order Taylor arithmetic (math/taylor.h) against derivatives worked out by hand and against
 // central differences of the same expression evaluated in plain doubles along the path.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-#include "aerobat/control/taylor.h"
+#include "aerobat/math/taylor.h"
 
-namespace aerobat::control {
+namespace aerobat::math {
 namespace {
 
 /// Hand derivatives evaluated in double: a few roundings of O(1) terms.
@@ -117,4 +117,4 @@ TEST(Taylor2, CompositeExpressionsMatchCentralDifferencesAlongThePath) {
 }
 
 }  // namespace
-}  // namespace aerobat::control
+}  // namespace aerobat::math

@@ -187,10 +187,10 @@ focus_of() {
   case "$1" in
     src/aero/*|src/io/coefficients.cc)
       echo 'LiftingLine|Newton|Thesis|Fit|Fourier|Regularised|NexusConstants|KnownAnswer|Coefficients|Elliptic|SinTwoAlpha|MultiSurface|CliTest' ;;
-    src/dynamics/*|include/aerobat/control/force_model.h)
+    src/dynamics/*|include/aerobat/dynamics/*|include/aerobat/control/force_model.h)
       echo 'StripMoment|ForceModel|Trim|Balance|RigidBody|Vehicle|Propeller|Dynamics|FiniteSection|SimpleModel|Slipstream|Backstepping|Lookup' ;;
-    src/control/*|include/aerobat/control/*)
-      echo 'Lie|Taylor|Lookup|Backstepping|ClosedLoop|ForceModel|Trajectory' ;;
+    src/control/*|include/aerobat/control/*|include/aerobat/math/*)
+      echo 'So3|Taylor|Lookup|Backstepping|ClosedLoop|ForceModel|Trajectory' ;;
     src/identification/*) echo 'Identification|EquationError|OutputError|CliCommand|FlightLog' ;;
     src/simulation/*) echo 'ParallelFor|MonteCarlo|Compare|Campaign|Harness|CriticalRate|ClosedLoop' ;;
     *) echo '.' ;;

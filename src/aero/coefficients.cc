@@ -1,6 +1,7 @@
 #include "aerobat/aero/coefficients.h"
 
 #include "aerobat/aero/sweep.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
@@ -28,7 +29,7 @@ std::vector<PlateCoefficients> fit_planform(const geometry::Planform& planform) 
   request.stations = planform.solver.stations;
   request.regularised_terms = planform.solver.regularised_terms;
   request.lifting_line = planform.solver.lifting_line;
-  for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * 3.14159265358979323846 / 180.0);
+  for (int d = 0; d <= 90; ++d) request.alphas_rad.push_back(d * math::kPi / 180.0);
   std::vector<PlateCoefficients> plates;
   for (const PlateSweep& s : sweep_planform(planform, request)) plates.push_back(fit_plate(planform, *s.plate, s.solutions));
   return plates;

@@ -2,15 +2,13 @@
 
 #include <cmath>
 
-namespace aerobat::aero {
+#include "aerobat/math/scalar.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace aerobat::aero {
 
 EllipticWingAnswer elliptic_wing_flat_plate(double alpha, double AR) {
   // f(x) = x - atan2(sin a - sin(2x) / AR, cos a) = 0 for x = a_eff (C_L / (pi AR) = sin(2x) / AR).
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha) / (0.25 * kPi / 180.0))));
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha) / (0.25 * math::kPi / 180.0))));
   double x = 0.0;
   EllipticWingAnswer answer;
   answer.on_branch = true;
@@ -37,10 +35,10 @@ EllipticWingAnswer elliptic_wing_flat_plate(double alpha, double AR) {
     }
   }
   answer.a_eff_rad = x;
-  answer.CL = kPi * std::sin(2.0 * x);
+  answer.CL = math::kPi * std::sin(2.0 * x);
   return answer;
 }
 
-double elliptic_lift_slope(double AR, double a0) { return a0 / (1.0 + a0 / (kPi * AR)); }
+double elliptic_lift_slope(double AR, double a0) { return a0 / (1.0 + a0 / (math::kPi * AR)); }
 
 }  // namespace aerobat::aero

@@ -3,12 +3,9 @@
 #include <cmath>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 const char* to_string(SolveStatus status) {
   switch (status) {
@@ -32,7 +29,7 @@ SpanStations cosine_stations(const geometry::Plate& plate, int n) {
   st.span_m = plate.span_m();
   st.area_m2 = plate.area_m2();
   const double centre_m = 0.5 * (plate.span_min_m() + plate.span_max_m());
-  const double dtheta = kPi / (n + 1);
+  const double dtheta = math::kPi / (n + 1);
   st.theta_rad.resize(n);
   st.s_m.resize(n);
   st.chord_m.resize(n);

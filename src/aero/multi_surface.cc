@@ -7,13 +7,13 @@
 #include <cmath>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInvFourPi = 1.0 / (4.0 * kPi);
+constexpr double kInvFourPi = 1.0 / (4.0 * math::kPi);
 /// Armijo constant of the backtracking line search on (1/2)|R|^2 (as the merged Newton solver).
 constexpr double kArmijo = 1e-4;
 /// Core of a surface's induction on itself, as a fraction of its span: a 0/0 guard only (it changes
@@ -99,7 +99,7 @@ MultiSurfaceLiftingLine::MultiSurfaceLiftingLine(const geometry::Plate& plate, i
     std::vector<double>& s_nodes = node_s[k];
     s_nodes.resize(n + 1);
     for (int j = 0; j <= n; ++j) {
-      s_nodes[j] = grid.centre_m - 0.5 * grid.span_m * std::cos(j * kPi / n);
+      s_nodes[j] = grid.centre_m - 0.5 * grid.span_m * std::cos(j * math::kPi / n);
     }
     s_nodes.front() = surface.span_min_m();
     s_nodes.back() = surface.span_max_m();
@@ -556,7 +556,7 @@ namespace {
 
 /// Converged solution at alpha by continuation from 0 in steps <= 1 deg.
 PlateSolution continued(const MultiSurfaceLiftingLine& solver, double alpha_rad) {
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha_rad) / (kPi / 180.0))));
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha_rad) / (math::kPi / 180.0))));
   Eigen::VectorXd G = Eigen::VectorXd::Zero(solver.stations().size());
   PlateSolution sol;
   for (int k = 1; k <= steps; ++k) {

@@ -4,18 +4,15 @@
 #include <limits>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 // Eq. A.18 (normal force) and its lift component: c_l = 2 pi sin a cos a = pi sin 2a.
-double FlatPlateLaw::cl(double a) const { return kPi * std::sin(2.0 * a); }
-double FlatPlateLaw::dcl_da(double a) const { return 2.0 * kPi * std::cos(2.0 * a); }
-double FlatPlateLaw::cn(double a) const { return 2.0 * kPi * std::sin(a); }
-double FlatPlateLaw::peak_angle_rad() const { return 0.25 * kPi; }
+double FlatPlateLaw::cl(double a) const { return math::kPi * std::sin(2.0 * a); }
+double FlatPlateLaw::dcl_da(double a) const { return 2.0 * math::kPi * std::cos(2.0 * a); }
+double FlatPlateLaw::cn(double a) const { return 2.0 * math::kPi * std::sin(a); }
+double FlatPlateLaw::peak_angle_rad() const { return 0.25 * math::kPi; }
 
 void SectionLaw::cl_and_slope(double normal, double tangential, double* cl_out, double* dcl_out) const {
   const double a = std::atan2(normal, tangential);
@@ -24,14 +21,14 @@ void SectionLaw::cl_and_slope(double normal, double tangential, double* cl_out, 
 }
 
 void FlatPlateLaw::cl_and_slope(double normal, double tangential, double* cl_out, double* dcl_out) const {
-  const double inv = 2.0 * kPi / (normal * normal + tangential * tangential);
+  const double inv = 2.0 * math::kPi / (normal * normal + tangential * tangential);
   *cl_out = inv * normal * tangential;
   *dcl_out = inv * (tangential - normal) * (tangential + normal);
 }
 
-double LinearLaw::cl(double a) const { return 2.0 * kPi * a; }
-double LinearLaw::dcl_da(double) const { return 2.0 * kPi; }
-double LinearLaw::cn(double a) const { return 2.0 * kPi * a / std::cos(a); }
+double LinearLaw::cl(double a) const { return 2.0 * math::kPi * a; }
+double LinearLaw::dcl_da(double) const { return 2.0 * math::kPi; }
+double LinearLaw::cn(double a) const { return 2.0 * math::kPi * a / std::cos(a); }
 double LinearLaw::peak_angle_rad() const { return std::numeric_limits<double>::infinity(); }
 
 std::unique_ptr<SectionLaw> make_section_law(geometry::SectionLawKind kind) {

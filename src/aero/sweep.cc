@@ -9,12 +9,11 @@
 
 #include "aerobat/aero/multi_surface.h"
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
 namespace {
-
-constexpr double kHalfPi = 1.57079632679489661923;
 
 /// The angles at which a continuation from alpha = 0 must stop to reach every target with steps no
 /// longer than max_step: 0, then the targets of one sign in order of magnitude, with intermediate
@@ -152,7 +151,7 @@ bool past_section_peak(const SectionLaw& law, const PlateSolution& fine, const P
 
 void check_angles(const std::vector<double>& alphas) {
   for (double a : alphas) {
-    AEROBAT_ASSERT(std::isfinite(a) && std::abs(a) <= kHalfPi + 1e-12,
+    AEROBAT_ASSERT(std::isfinite(a) && std::abs(a) <= math::kHalfPi + 1e-12,
                    "angle of attack " << a << " rad is outside [-pi/2, pi/2]");
   }
 }

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 SpanStations uniform_stations(const geometry::Plate& plate, int n) {
   SpanStations st;
@@ -61,7 +61,7 @@ ThesisLiftingLine::ThesisLiftingLine(const geometry::Plate& plate, const Section
   influence_ = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      if (j != i) influence_(i, j) = simpson[j] / (4.0 * kPi * (stations_.s_m[i] - stations_.s_m[j]));
+      if (j != i) influence_(i, j) = simpson[j] / (4.0 * math::kPi * (stations_.s_m[i] - stations_.s_m[j]));
     }
   }
   // Eq. A.45: the singular term j = i is replaced by the mean of its left and right neighbours' terms
@@ -70,7 +70,7 @@ ThesisLiftingLine::ThesisLiftingLine(const geometry::Plate& plate, const Section
   for (int i = 0; i < n; ++i) {
     const bool left = i > 0, right = i < n - 1;
     const double share = (left && right) ? 0.5 : 1.0;
-    const double w_i = simpson[i] / (4.0 * kPi);
+    const double w_i = simpson[i] / (4.0 * math::kPi);
     if (left) influence_(i, i - 1) += w_i * share / (stations_.s_m[i] - stations_.s_m[i - 1]);
     if (right) influence_(i, i + 1) += w_i * share / (stations_.s_m[i] - stations_.s_m[i + 1]);
   }

@@ -6,13 +6,12 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/math/scalar.h"
 #include "commands.h"
 
 namespace aerobat::cli {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double parse_number(const std::string& part, const std::string& option, const std::string& text,
                     const std::string& unit) {
@@ -62,7 +61,7 @@ std::vector<double> AlphaRange::angles_deg() const { return NumberRange{start_de
 
 std::vector<double> AlphaRange::angles_rad() const {
   std::vector<double> out = angles_deg();
-  for (double& a : out) a *= kPi / 180.0;
+  for (double& a : out) a *= math::kPi / 180.0;
   return out;
 }
 

@@ -1,6 +1,6 @@
 #include "aerobat/control/backstepping.h"
 
-#include <ceres/jet.h>  // the first-order time derivatives (lie.h only declares Jet)
+#include <ceres/jet.h>  // the first-order time derivatives (math/scalar.h only declares Jet)
 
 #include <cmath>
 
@@ -33,21 +33,6 @@ Eigen::Matrix<J1, R, C> with_rate(const Eigen::Matrix<double, R, C>& x, const Ei
 /// Gauss-Legendre nodes and weights on [0, 1] (4 points: exact for polynomials of degree 7).
 constexpr double kNodes[4] = {0.069431844202973712, 0.33000947820757187, 0.66999052179242813, 0.93056815579702629};
 constexpr double kWeights[4] = {0.17392742256872693, 0.32607257743127307, 0.32607257743127307, 0.17392742256872693};
-
-/// a = sin(theta) / theta and b = (1 - cos(theta)) / theta^2 of exp(hat(w)) = I + a hat(w) + b hat(w)^2
-/// at theta^2 = |w|^2, with the Taylor series below 1e-4 rad: the coefficients of exp_so3 (lie.h), for
-/// rotating vectors without forming the matrix.
-struct RodriguesCoefficients {
-  J1 a, b;
-};
-RodriguesCoefficients rodrigues_coefficients(const J1& theta2) {
-  if (theta2.a < 1e-8) {
-    return {J1(1.0) - theta2 / J1(6.0) + theta2 * theta2 / J1(120.0),
-            J1(0.5) - theta2 / J1(24.0) + theta2 * theta2 / J1(720.0)};
-  }
-  const J1 theta = sqrt(theta2);
-  return {sin(theta) / theta, (J1(1.0) - cos(theta)) / theta2};
-}
 
 }  // namespace
 
@@ -97,7 +82,7 @@ Kinematics kinematics(const ForceModel& m, const ControllerInput& in) {
   k.u = k.R * in.state.v_B_mps;
   const Eigen::Vector3d g(0, 0, kGravity);
   k.a = k.R * m.force<double>(in.state.v_B_mps, in.thrust_N) / m.mass_kg + g;
-  const Eigen::Matrix<J1, 3, 3> RJ = with_rate<3, 3>(k.R, k.R * hat<double>(k.w));
+  const Eigen::Matrix<J1, 3, 3> RJ = with_rate<3, 3>(k.R, k.R * math::hat<double>(k.w));
   const Eigen::Matrix<J1, 3, 1> uJ = with_rate<3, 1>(k.u, k.a);
   const J1 TJ = with_rate(in.thrust_N, in.thrust_rate_Nps);
   const Vec3<J1> Phi = RJ * m.force<J1>(Vec3<J1>(RJ.transpose() * uJ), TJ);
@@ -149,12 +134,12 @@ ControllerOutput BacksteppingController::compute(const TrajectorySample& ref, co
 
   // X, Y and their time derivatives (first-order Jets along the closed-loop flow).
   const Eigen::Matrix<J1, 3, 3> RdJ = with_rate<3, 3>(L.R_d, L.R_d_dot);
-  const Eigen::Matrix<J1, 3, 3> RJ = with_rate<3, 3>(k.R, k.R * hat<double>(k.w));
+  const Eigen::Matrix<J1, 3, 3> RJ = with_rate<3, 3>(k.R, k.R * math::hat<double>(k.w));
   const Eigen::Matrix<J1, 3, 1> uJ = with_rate<3, 1>(k.u, k.a);
   const J1 TdJ = with_rate(L.T_d, L.T_d_dot), TJ = with_rate(in.thrust_N, in.thrust_rate_Nps);
   const Eigen::Matrix<J1, 3, 1> BPg = with_rate<3, 1>(Eigen::Vector3d(p12_ * e + p22_ * ed),
                                                       Eigen::Vector3d(p12_ * ed + p22_ * edd));
-  const Vec3<J1> psiJ = log_so3<J1>(Mat3<J1>(RdJ.transpose() * RJ));
+  const Vec3<J1> psiJ = math::log_so3<J1>(Mat3<J1>(RdJ.transpose() * RJ));
   const J1 tauJ = TJ - TdJ;
   // X = G_R^T B^T P gamma / m and Y = G_T . B^T P gamma / m with the geodesic R_s = R_d exp(s psi),
   // T_s = T_d + s tau, and
@@ -175,7 +160,8 @@ ControllerOutput BacksteppingController::compute(const TrajectorySample& ref, co
   J1 GT_BPg(0.0);
   for (int q = 0; q < 4; ++q) {
     const J1 s(kNodes[q]);
-    const RodriguesCoefficients r = rodrigues_coefficients(s * s * psi2);
+    // exp_so3's coefficients, to rotate vectors without forming the matrix.
+    const math::RodriguesCoefficients<J1> r = math::rodrigues_coefficients(J1(s * s * psi2));
     const J1 a_s = r.a * s, b_ss = r.b * s * s;
     const Vec3<J1> b = c - a_s * psi_c + b_ss * psi_psi_c;
     const Vec3<J1> ws = u_d - a_s * psi_u + b_ss * psi_psi_u;
@@ -202,7 +188,7 @@ ControllerOutput BacksteppingController::compute(const TrajectorySample& ref, co
   const Eigen::Vector3d e_w = k.w - w_d_in_B;
   const Eigen::Vector3d eta = e_w + G.c_psi * psi + X / G.k_psi;
   const Eigen::Vector3d w_d_in_B_dot = -e_w.cross(w_d_in_B) + E.transpose() * L.w_d_dot_B;
-  const Eigen::Vector3d psi_dot = inverse_right_jacobian<double>(psi) * e_w;
+  const Eigen::Vector3d psi_dot = math::inverse_right_jacobian<double>(psi) * e_w;
   const Eigen::Vector3d w_dot = -G.k_eta * eta - G.k_psi * psi + w_d_in_B_dot - G.c_psi * psi_dot - X_dot / G.k_psi;
   out.w_dot_command_B_radps2 = w_dot;
   const Eigen::Vector3d H = J_ * k.w + rotor_.rotor_angular_momentum_B(in.thrust_N);

@@ -1,8 +1,8 @@
 #include "aerobat/control/lookup.h"
 
-#include "aerobat/control/taylor.h"
+#include "aerobat/math/taylor.h"
 
-#include <ceres/jet.h>  // second-order derivatives (lie.h only declares Jet)
+#include <ceres/jet.h>  // second-order derivatives (math/scalar.h only declares Jet)
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -15,7 +15,7 @@ namespace aerobat::control {
 namespace {
 
 using J1 = ceres::Jet<double, 1>;
-using J2 = Taylor2;  // second-order Taylor arithmetic in time
+using J2 = math::Taylor2;  // second-order Taylor arithmetic in time
 
 J2 taylor(double a, double d1, double d2) { return {a, d1, d2}; }
 
@@ -37,8 +37,8 @@ void unpack(const Mat3<J2>& R, const J2& T, LookupResult& out) {
   out.T_d_dot = T.d1;
   out.T_d_ddot = T.d2;
   // hat(w_d) = R_d^T R_d', and its derivative R_d'^T R_d' + R_d^T R_d'' (both skew).
-  out.w_d_B = vee<double>(out.R_d.transpose() * out.R_d_dot);
-  out.w_d_dot_B = vee<double>(out.R_d_dot.transpose() * out.R_d_dot + out.R_d.transpose() * out.R_d_ddot);
+  out.w_d_B = math::vee<double>(out.R_d.transpose() * out.R_d_dot);
+  out.w_d_dot_B = math::vee<double>(out.R_d_dot.transpose() * out.R_d_dot + out.R_d.transpose() * out.R_d_ddot);
 }
 
 template <typename S>

@@ -5,12 +5,11 @@
 #include <cmath>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::control {
 
 namespace {
-
-constexpr double kHalfPi = 1.57079632679489661923;
 
 /// d^k/dt^k of t^n at t: n!/(n-k)! t^(n-k).
 double power_derivative(int n, int k, double t) {
@@ -68,7 +67,7 @@ TrajectorySample HelixTrajectory::sample(double t) const {
   double w_k = 1.0;  // rate^k
   for (int k = 0; k < 5; ++k) {
     // d^k/dt^k (cos wt, sin wt) = w^k (cos(wt + k pi/2), sin(wt + k pi/2)).
-    const double ck = std::cos(rate_ * t + k * kHalfPi), sk = std::sin(rate_ * t + k * kHalfPi);
+    const double ck = std::cos(rate_ * t + k * math::kHalfPi), sk = std::sin(rate_ * t + k * math::kHalfPi);
     s.p_I[k] = Eigen::Vector3d(radius_ * w_k * ck, radius_ * w_k * sk, 0.0);
     w_k *= rate_;
   }
@@ -76,7 +75,7 @@ TrajectorySample HelixTrajectory::sample(double t) const {
   s.p_I[1].z() = -climb_;
   // Velocity heading at t = 0 is atan2(r w, 0) = +-90 deg; it then turns at w.
   const double heading0 = std::atan2(rate_ > 0 ? 1.0 : -1.0, 0.0);
-  s.beta_rad = {heading0 + kHalfPi + rate_ * t, rate_, 0.0};
+  s.beta_rad = {heading0 + math::kHalfPi + rate_ * t, rate_, 0.0};
   return s;
 }
 
@@ -199,12 +198,12 @@ std::unique_ptr<PiecewiseTrajectory> four_point_hover_trajectory(const Eigen::Ve
   double t = 0.0, beta = 0.0;
   for (int i = 0; i < 4; ++i) {
     const Knot before = Knot::at_rest(corners[i], beta);
-    const Knot after = Knot::at_rest(corners[i], beta + kHalfPi);
+    const Knot after = Knot::at_rest(corners[i], beta + math::kHalfPi);
     segments.push_back(hermite_segment(t, kStill, before, before));
     segments.push_back(hermite_segment(t + kStill, kTurn, before, after));
     segments.push_back(hermite_segment(t + kStill + kTurn, kStill, after, after));
     t += 2 * kStill + kTurn;
-    beta += kHalfPi;
+    beta += math::kHalfPi;
     if (i < 3) {
       segments.push_back(hermite_segment(t, transition_s, after, Knot::at_rest(corners[i + 1], beta)));
       t += transition_s;

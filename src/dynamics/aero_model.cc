@@ -5,21 +5,16 @@
 #include <cmath>
 #include <utility>
 
-#include "aerobat/error.h"
-
+#include "aerobat/dynamics/simple_force.h"
 #include "aerobat/error.h"
 
 namespace aerobat::dynamics {
 
 Wrench SimpleModel::wrench(const Eigen::Vector3d& v, const Eigen::Vector3d&, double wake_mps) const {
-  const double vx = v.x(), vy = v.y(), vz = v.z();
-  const double v_h = std::hypot(vx, vz);             // eq. 2.7
-  const double v_v = std::hypot(vx, vy);             // eq. 2.8
-  const double v_hp = std::hypot(vx + wake_mps, vz);  // eq. 2.9
-  const double v_vp = std::hypot(vx + wake_mps, vy);  // eq. 2.10
+  // Eqs. 2.7-2.12 (simple_force.h), with the exact in-plane speeds; the vehicle adds the thrust (eq. 2.14).
+  const InPlaneSpeeds<double> speeds = in_plane_speeds(v, wake_mps, ExactInPlaneSpeed{});
   Wrench w;
-  w.force_B_N.z() = -(k_.k_h_kg_m * v_h + k_.k_hp_kg_m * v_hp) * vz;  // eq. 2.11
-  w.force_B_N.y() = -(k_.k_v_kg_m * v_v + k_.k_vp_kg_m * v_vp) * vy;  // eq. 2.12
+  w.force_B_N = simple_body_force_B_N(k_, v, 0.0, speeds);
   return w;
 }
 

@@ -10,15 +10,15 @@
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::dynamics {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 /// The angle the power-off neutral point is taken at when the level trim is not found [rad]; without a
 /// wake the strip forces are K V^2 sin a on every strip, so the power-off neutral point does not depend
 /// on the angle (docs/flight-models.md).
-constexpr double kFallbackAlpha_rad = 5.0 / kDegPerRad;
+constexpr double kFallbackAlpha_rad = 5.0 / math::kDegreesPerRadian;
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char buffer[200];
@@ -45,7 +45,7 @@ NeutralPoint neutral_point(const aero::AerodynamicConstants& constants, const Ei
   np.dFz_dalpha_N = (plus.force_B_N.z() - minus.force_B_N.z()) / (2.0 * h);
   if (!(std::abs(np.dFz_dalpha_N) > 0.0) || !std::isfinite(np.dFz_dalpha_N)) {
     throw InputError("", 0, "neutral point", "the model has no lift slope dF_z/da at this flow state",
-                     format("V %.6g m/s, a %.6g deg", conditions.speed_mps, conditions.alpha_rad * kDegPerRad));
+                     format("V %.6g m/s, a %.6g deg", conditions.speed_mps, conditions.alpha_rad * math::kDegreesPerRadian));
   }
   // About the point O + dx e_x: M_y = M_y,O + dx F_z, so d/da vanishes at dx = -(dM_y/da) / (dF_z/da).
   np.x_B_m = cg_B_m.x() - np.dMy_dalpha_Nm / np.dFz_dalpha_N;

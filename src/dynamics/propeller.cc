@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aerobat/dynamics/simple_force.h"
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::dynamics {
-
-namespace {
-constexpr double kTwoPi = 6.28318530717958647692;
-}
 
 const char* to_string(WakeModel model) { return model == WakeModel::kStatic ? "static" : "momentum"; }
 
@@ -60,16 +58,19 @@ PropellerModel PropellerModel::from_planform(const geometry::Planform& planform,
 }
 
 double PropellerModel::wake_velocity_mps(double thrust_N, double vx) const {
-  if (!(thrust_N > 0.0)) return 0.0;
-  const double induced_squared = 2.0 * thrust_N / (air_density_kg_m3_ * disc_area_m2_);
-  if (wake_ == WakeModel::kMomentum && vx > 0.0) return -vx + std::sqrt(vx * vx + induced_squared);
-  return std::sqrt(induced_squared);  // eq. 2.13
+  const double rho_A = air_density_kg_m3_ * disc_area_m2_;
+  if (wake_ == WakeModel::kMomentum && vx > 0.0 && thrust_N > 0.0) {
+    // Momentum theory in axial flight: v_p solves T = rho A v_p (vx + v_p / 2), so that
+    // (vx + v_p)^2 = vx^2 + 2 T / (rho A), the square of the static wake (eq. 2.13) of the same thrust.
+    return -vx + std::sqrt(vx * vx + 2.0 * thrust_N / rho_A);
+  }
+  return static_wake_mps(thrust_N, rho_A);  // eq. 2.13
 }
 
 double PropellerModel::rotor_speed_radps(double thrust_N) const {
   if (!(thrust_N > 0.0)) return 0.0;
   const double d2 = diameter_m_ * diameter_m_;
-  return kTwoPi * std::sqrt(thrust_N / (thrust_coefficient_ * air_density_kg_m3_ * d2 * d2));
+  return math::kTwoPi * std::sqrt(thrust_N / (thrust_coefficient_ * air_density_kg_m3_ * d2 * d2));
 }
 
 Eigen::Vector3d PropellerModel::rotor_angular_momentum_B(double thrust_N) const {

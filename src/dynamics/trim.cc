@@ -5,11 +5,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "aerobat/math/scalar.h"
+
 namespace aerobat::dynamics {
 
 namespace {
-
-constexpr double kHalfPi = 1.57079632679489661923;
 
 RigidBodyState level_state(double speed_mps, double alpha_rad) {
   RigidBodyState s;
@@ -58,9 +58,9 @@ void finish(const Vehicle& vehicle, TrimPoint& p) {
 TrimPoint trim_hover(const Vehicle& vehicle) {
   TrimPoint p;
   p.speed_mps = 0.0;
-  p.alpha_rad = kHalfPi;
+  p.alpha_rad = math::kHalfPi;
   p.thrust_N = vehicle.weight_N();
-  p.state.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(kHalfPi, Eigen::Vector3d::UnitY()));
+  p.state.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(math::kHalfPi, Eigen::Vector3d::UnitY()));
   finish(vehicle, p);
   return p;
 }
@@ -83,8 +83,8 @@ TrimPoint trim_level_flight(const Vehicle& vehicle, double speed_mps, const Trim
   problem.AddResidualBlock(new ceres::NumericDiffCostFunction<ForceBalance, ceres::CENTRAL, 2, 2>(
                                new ForceBalance{&vehicle, speed_mps}),
                            nullptr, x);
-  problem.SetParameterLowerBound(x, 0, -kHalfPi);
-  problem.SetParameterUpperBound(x, 0, kHalfPi);
+  problem.SetParameterLowerBound(x, 0, -math::kHalfPi);
+  problem.SetParameterUpperBound(x, 0, math::kHalfPi);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.function_tolerance = 1e-20;

@@ -6,11 +6,11 @@
 #include <utility>
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::geometry {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Gauss-Legendre points per piecewise-linear segment: exact to degree 9, the integrands of this file
 /// (c x_mid^2 s^0, c^3, c s^2, ...) are of degree <= 3.
 constexpr int kSegmentPoints = 5;
@@ -27,7 +27,7 @@ struct Rule {
 Rule gauss_legendre(int n) {
   Rule rule;
   for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
+    double x = std::cos(math::kPi * (i + 0.75) / (n + 0.5));
     double derivative = 0.0;
     for (int iteration = 0; iteration < 100; ++iteration) {
       double p0 = 1.0, p1 = x;
@@ -85,10 +85,10 @@ double integrate_span(const Surface& surface, const std::function<double(double,
     const double half_span_m = 0.5 * (surface.span_max_m() - surface.span_min_m());
     const Rule& rule = elliptic_rule();
     for (std::size_t i = 0; i < rule.x.size(); ++i) {
-      const double theta = 0.5 * kPi * (rule.x[i] + 1.0);  // [0, pi]
+      const double theta = 0.5 * math::kPi * (rule.x[i] + 1.0);  // [0, pi]
       const double s_m = centre_m - half_span_m * std::cos(theta);
       const double ds_dtheta = half_span_m * std::sin(theta);
-      total += 0.5 * kPi * rule.w[i] * ds_dtheta * f(s_m, surface.chord_at(s_m), surface.x_le_at(s_m));
+      total += 0.5 * math::kPi * rule.w[i] * ds_dtheta * f(s_m, surface.chord_at(s_m), surface.x_le_at(s_m));
     }
     return total;
   }

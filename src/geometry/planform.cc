@@ -2,6 +2,7 @@
 #include "aerobat/geometry/planform.h"
 
 #include "aerobat/error.h"
+#include "aerobat/math/scalar.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@
 
 namespace aerobat::geometry {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // --- Piecewise-linear surfaces -------------------------------------------------------------------
 
@@ -160,7 +159,7 @@ double Surface::x_le_at(double s_m) const {
 
 double Surface::area_m2() const {
   check_surface(*this);
-  if (law == ChordLaw::kElliptic) return 0.25 * kPi * elliptic_root_chord_m * (span_max_m() - span_min_m());
+  if (law == ChordLaw::kElliptic) return 0.25 * math::kPi * elliptic_root_chord_m * (span_max_m() - span_min_m());
   double area_m2 = 0.0;  // trapezoids: exact for a chord linear between stations
   for (std::size_t i = 1; i < stations.size(); ++i) {
     const double width_m = stations[i].span_m - stations[i - 1].span_m;
@@ -199,7 +198,7 @@ double Plate::area_m2() const {
 
 // --- Propeller and planform ----------------------------------------------------------------------
 
-double Propeller::disc_area_m2() const { return 0.25 * kPi * diameter_m * diameter_m; }
+double Propeller::disc_area_m2() const { return 0.25 * math::kPi * diameter_m * diameter_m; }
 
 std::vector<const Plate*> Planform::plates() const {
   std::vector<const Plate*> result{&horizontal};

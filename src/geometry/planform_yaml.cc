@@ -7,6 +7,7 @@
 #include "aerobat/geometry/planform.h"
 #include "aerobat/geometry/mass_properties.h"
 #include "aerobat/io/yaml_reader.h"
+#include "aerobat/math/scalar.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -37,7 +38,6 @@ using io::yaml::positive;
 using io::yaml::sequence;
 using io::yaml::vector3;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinSolverStations = 8;
 constexpr int kMaxSolverStations = 2000;
 /// Slack of the inertia triangle inequality, as a fraction of the trace: a lamina has Izz = Ixx + Iyy
@@ -272,7 +272,7 @@ double sweep_le_rad(const Map& map) {
   const std::optional<Field> field = map.optional("sweep_le_deg");
   const double sweep_deg = field ? finite(*field) : 0.0;
   if (!(std::abs(sweep_deg) < 90.0)) field->fail("must be between -90 and 90 (exclusive)");
-  return sweep_deg * kPi / 180.0;
+  return sweep_deg * math::kPi / 180.0;
 }
 
 void read_rectangular(const Map& map, Surface& surface) {

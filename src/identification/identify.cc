@@ -63,9 +63,12 @@ std::vector<Parameter> equation_error(const Model& m, const FlightLog& log, std:
       const Eigen::Vector3d v_dot = (log.state[i + 1].v_B_mps - log.state[i - 1].v_B_mps) / (log.t_s[i + 1] - log.t_s[i - 1]);
       force_per_mass = v_dot + w.cross(v) - s.q_IB.conjugate() * Eigen::Vector3d(0, 0, kGravity);
     }
-    const double T = log.thrust_N[i], vp = m.wake(T);
-    const double n_h = std::hypot(v.x(), v.z()), n_hp = std::hypot(v.x() + vp, v.z());
-    const double n_v = std::hypot(v.x(), v.y()), n_vp = std::hypot(v.x() + vp, v.y());
+    const double T = log.thrust_N[i];
+    const dynamics::InPlaneSpeeds<double> speeds =
+        dynamics::in_plane_speeds(v, dynamics::static_wake_mps(T, m.rho_A), dynamics::ExactInPlaneSpeed{});
+    // The law (dynamics/simple_force.h) is linear in its constants: its columns are the law at unit ones.
+    auto column_h = [&](double k_h, double k_hp) { return dynamics::horizontal_plate_force_N(k_h, k_hp, speeds, v.z()); };
+    auto column_v = [&](double k_v, double k_vp) { return dynamics::vertical_plate_force_N(k_v, k_vp, speeds, v.y()); };
     for (int axis = 0; axis < 3; ++axis) {
       Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
       double b = m.mass * force_per_mass[axis];
@@ -73,11 +76,11 @@ std::vector<Parameter> equation_error(const Model& m, const FlightLog& log, std:
         if (!m.thrust_gain && !m.damping) continue;  // nothing to learn from F_x = T
         if (m.thrust_gain) row[4] = T; else b -= T;
       } else if (axis == 1) {
-        row[2] = -n_v * v.y();
-        row[3] = -n_vp * v.y();
+        row[2] = column_v(1.0, 0.0);
+        row[3] = column_v(0.0, 1.0);
       } else {
-        row[0] = -n_h * v.z();
-        row[1] = -n_hp * v.z();
+        row[0] = column_h(1.0, 0.0);
+        row[1] = column_h(0.0, 1.0);
       }
       if (m.damping) row[4 + (m.thrust_gain ? 1 : 0) + axis] = -v[axis];
       rows.push_back(row);

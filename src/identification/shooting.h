@@ -9,13 +9,17 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
 #include "aerobat/dynamics/propeller.h"
+#include "aerobat/dynamics/simple_force.h"
 #include "aerobat/error.h"
 #include "aerobat/identification/flight_log.h"
+#include "aerobat/math/rk4.h"
+#include "aerobat/math/scalar.h"
 
 // Inline everything IntervalCost::Evaluate calls, except under AddressSanitizer: there GCC 12 had not
 // finished identify.cc flattened after 4 min 46 s at 3 GB (stopped there); unflattened it takes
@@ -47,7 +51,6 @@ struct Model {
   bool thrust_gain = false, damping = false;
 
   int parameter_count() const { return 4 + (thrust_gain ? 1 : 0) + (damping ? 3 : 0); }
-  double wake(double T) const { return T > 0.0 ? std::sqrt(2.0 * T / rho_A) : 0.0; }
 };
 
 /// Rotates v by the unit quaternion q (w, x, y, z): q v q*.
@@ -60,16 +63,16 @@ void rotate(const T* q, const T* v, T* out) {
   out[2] = v[2] + w * tz + (x * ty - y * tx);
 }
 
-/// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14) with the optional terms.
+/// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14, dynamics/simple_force.h, with the
+/// floored speeds of the differentiated users) with the optional terms.
 template <typename T>
 void body_force(const Model& m, const T* v, const T* theta, double thrust, T* F) {
-  using std::sqrt;
-  const T vp = T(m.wake(thrust)), eps(1e-30);
-  const T n_h = sqrt(v[0] * v[0] + v[2] * v[2] + eps), n_hp = sqrt((v[0] + vp) * (v[0] + vp) + v[2] * v[2] + eps);
-  const T n_v = sqrt(v[0] * v[0] + v[1] * v[1] + eps), n_vp = sqrt((v[0] + vp) * (v[0] + vp) + v[1] * v[1] + eps);
+  const math::Vec3<T> v_B(v[0], v[1], v[2]);
+  const dynamics::InPlaneSpeeds<T> s = dynamics::in_plane_speeds(v_B, T(dynamics::static_wake_mps(thrust, m.rho_A)),
+                                                                 dynamics::FlooredInPlaneSpeed{});
   F[0] = T(thrust);
-  F[1] = -(theta[2] * n_v + theta[3] * n_vp) * v[1];
-  F[2] = -(theta[0] * n_h + theta[1] * n_hp) * v[2];
+  F[1] = dynamics::vertical_plate_force_N(theta[2], theta[3], s, v[1]);
+  F[2] = dynamics::horizontal_plate_force_N(theta[0], theta[1], s, v[2]);
   int k = 4;
   if (m.thrust_gain) F[0] = theta[k++] * T(thrust);
   if (m.damping) {
@@ -132,42 +135,61 @@ inline void stage_thrusts(const FlightLog& log, std::size_t i, double h, double*
   }
 }
 
-/// One classical RK4 step of size h on an N-dimensional state, f(stage, state, derivative) with
-/// stage 0..3 (start, two midpoints, end), so callers pick each stage's inputs.
+/// One RK4 step (math/rk4.h) of size h on an N-dimensional state in place, f(stage, state, derivative)
+/// with stage 0..3 (start, two midpoints, end), so callers pick each stage's inputs.
 template <int N, typename T, typename F>
 void rk4(T* x, double h, const F& f) {
-  T k[4][N], s[N];
-  f(0, x, k[0]);
-  for (int j = 0; j < N; ++j) s[j] = x[j] + T(0.5 * h) * k[0][j];
-  f(1, s, k[1]);
-  for (int j = 0; j < N; ++j) s[j] = x[j] + T(0.5 * h) * k[1][j];
-  f(2, s, k[2]);
-  for (int j = 0; j < N; ++j) s[j] = x[j] + T(h) * k[2][j];
-  f(3, s, k[3]);
-  for (int j = 0; j < N; ++j) x[j] += T(h / 6.0) * (k[0][j] + T(2) * (k[1][j] + k[2][j]) + k[3][j]);
+  using Array = std::array<T, N>;
+  Array start;
+  std::copy(x, x + N, start.begin());
+  const Array next = math::rk4_step(
+      0.0, start, h,
+      [&](int stage, double, const Array& state) {
+        Array d;
+        f(stage, state.data(), d.data());
+        return d;
+      },
+      [](const Array& state, const Array& k, double c) { return math::rk4_advance(state, k, c); },
+      [](const Array& k1, const Array& k2, const Array& k3, const Array& k4) { return math::rk4_weighted_sum(k1, k2, k3, k4); });
+  std::copy(next.begin(), next.end(), x);
 }
 
-/// One step of the simulator's own scheme on the split state of derivative_split(): RK4, thrust from
-/// its (T, T', T'') polynomial at the stages that RK4 sees (or linear between samples), moment held,
-/// quaternion renormalised.
+/// The split state of derivative_split(): (q, w) of type TQ and (p, v) of type TV, or their derivatives.
+template <typename TQ, typename TV>
+struct SplitState {
+  std::array<TQ, 7> qw;
+  std::array<TV, 6> pv;
+};
+
+/// One step of the simulator's own scheme on the split state of derivative_split(): RK4 (math/rk4.h),
+/// thrust from its (T, T', T'') polynomial at the stages that RK4 sees (or linear between samples),
+/// moment held, quaternion renormalised.
 template <typename TQ, typename TV, typename Widen>
 void rk4_step_split(const Model& m, TQ* qw, TV* pv, const TV* theta, const FlightLog& log, std::size_t i, double h,
                     const Widen& widen) {
+  using State = SplitState<TQ, TV>;
   double thrust[3];
   stage_thrusts(log, i, h, thrust);
   const double stage_thrust[4] = {log.thrust_N[i], thrust[0], thrust[1], thrust[2]};
   const Eigen::Vector3d& M = log.moment_B_Nm[i];
-  TQ kq[4][7], sq[7];
-  TV kv[4][6], sv[6];
-  derivative_split(m, qw, pv, theta, stage_thrust[0], M, kq[0], kv[0], widen);
-  const double fraction[3] = {0.5, 0.5, 1.0};  // of h, to the stage's state from k of the stage before
-  for (int stage = 1; stage < 4; ++stage) {
-    for (int j = 0; j < 7; ++j) sq[j] = qw[j] + TQ(fraction[stage - 1] * h) * kq[stage - 1][j];
-    for (int j = 0; j < 6; ++j) sv[j] = pv[j] + TV(fraction[stage - 1] * h) * kv[stage - 1][j];
-    derivative_split(m, sq, sv, theta, stage_thrust[stage], M, kq[stage], kv[stage], widen);
-  }
-  for (int j = 0; j < 7; ++j) qw[j] += TQ(h / 6.0) * (kq[0][j] + TQ(2) * (kq[1][j] + kq[2][j]) + kq[3][j]);
-  for (int j = 0; j < 6; ++j) pv[j] += TV(h / 6.0) * (kv[0][j] + TV(2) * (kv[1][j] + kv[2][j]) + kv[3][j]);
+  State start;
+  std::copy(qw, qw + 7, start.qw.begin());
+  std::copy(pv, pv + 6, start.pv.begin());
+  const State next = math::rk4_step(
+      0.0, start, h,
+      [&](int stage, double, const State& x) {
+        State d;
+        derivative_split(m, x.qw.data(), x.pv.data(), theta, stage_thrust[stage], M, d.qw.data(), d.pv.data(), widen);
+        return d;
+      },
+      [](const State& x, const State& k, double c) {
+        return State{math::rk4_advance(x.qw, k.qw, c), math::rk4_advance(x.pv, k.pv, c)};
+      },
+      [](const State& k1, const State& k2, const State& k3, const State& k4) {
+        return State{math::rk4_weighted_sum(k1.qw, k2.qw, k3.qw, k4.qw), math::rk4_weighted_sum(k1.pv, k2.pv, k3.pv, k4.pv)};
+      });
+  std::copy(next.qw.begin(), next.qw.end(), qw);
+  std::copy(next.pv.begin(), next.pv.end(), pv);
   using std::sqrt;
   const TQ n = sqrt(qw[0] * qw[0] + qw[1] * qw[1] + qw[2] * qw[2] + qw[3] * qw[3]);
   for (int j = 0; j < 4; ++j) qw[j] /= n;

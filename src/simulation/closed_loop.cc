@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "aerobat/control/lie.h"
+#include "aerobat/dynamics/integrator.h"
 #include "aerobat/error.h"
+#include "aerobat/math/rk4.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
 
@@ -38,6 +40,12 @@ struct ExtendedDerivative {
 
 Extended advance(const Extended& x, const ExtendedDerivative& k, double h) {
   return {dynamics::advance(x.s, k.d, h), x.T + h * k.T_dot, x.T1 + h * k.T1_dot};
+}
+
+ExtendedDerivative rk4_weighted_sum(const ExtendedDerivative& k1, const ExtendedDerivative& k2,
+                                    const ExtendedDerivative& k3, const ExtendedDerivative& k4) {
+  return {dynamics::rk4_weighted_sum(k1.d, k2.d, k3.d, k4.d), math::rk4_weighted_sum(k1.T_dot, k2.T_dot, k3.T_dot, k4.T_dot),
+          math::rk4_weighted_sum(k1.T1_dot, k2.T1_dot, k3.T1_dot, k4.T1_dot)};
 }
 
 }  // namespace
@@ -143,22 +151,22 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
       held = controller.compute(rec.reference, in);
     }
     const bool stages = o.control_at_stages;
-    ExtendedDerivative k1;
     try {
-      k1 = derivative(t, x, stages);
-      rec.control = held;
-      rec.w_dot_B_radps2 = k1.d.w_dot_B_radps2;
-      const ExtendedDerivative k2 = derivative(t + 0.5 * h, advance(x, k1, 0.5 * h), stages);
-      const ExtendedDerivative k3 = derivative(t + 0.5 * h, advance(x, k2, 0.5 * h), stages);
-      const ExtendedDerivative k4 = derivative(t + h, advance(x, k3, h), stages);
-      ExtendedDerivative sum;
-      sum.d.p_dot_I_mps = k1.d.p_dot_I_mps + 2 * (k2.d.p_dot_I_mps + k3.d.p_dot_I_mps) + k4.d.p_dot_I_mps;
-      sum.d.q_dot = k1.d.q_dot + 2 * (k2.d.q_dot + k3.d.q_dot) + k4.d.q_dot;
-      sum.d.v_dot_B_mps2 = k1.d.v_dot_B_mps2 + 2 * (k2.d.v_dot_B_mps2 + k3.d.v_dot_B_mps2) + k4.d.v_dot_B_mps2;
-      sum.d.w_dot_B_radps2 = k1.d.w_dot_B_radps2 + 2 * (k2.d.w_dot_B_radps2 + k3.d.w_dot_B_radps2) + k4.d.w_dot_B_radps2;
-      sum.T_dot = k1.T_dot + 2 * (k2.T_dot + k3.T_dot) + k4.T_dot;
-      sum.T1_dot = k1.T1_dot + 2 * (k2.T1_dot + k3.T1_dot) + k4.T1_dot;
-      x = advance(x, sum, h / 6.0);
+      // RK4 (math/rk4.h) on the plant and the thrust's two integrators; the step's record takes the
+      // controller's output and the angular acceleration of the first stage.
+      x = math::rk4_step(
+          t, x, h,
+          [&](int stage, double t_stage, const Extended& x_stage) {
+            const ExtendedDerivative k = derivative(t_stage, x_stage, stages);
+            if (stage == 0) {
+              rec.control = held;
+              rec.w_dot_B_radps2 = k.d.w_dot_B_radps2;
+            }
+            return k;
+          },
+          [](const Extended& s, const ExtendedDerivative& k, double c) { return advance(s, k, c); },
+          [](const ExtendedDerivative& k1, const ExtendedDerivative& k2, const ExtendedDerivative& k3,
+             const ExtendedDerivative& k4) { return rk4_weighted_sum(k1, k2, k3, k4); });
       x.s.q_IB.normalize();
     } catch (const NumericalError& e) {  // a stage left the valid set: the loop has blown up numerically
       result.termination = Termination::kDiverged;
@@ -191,7 +199,7 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
     }
     // The step's own record: the attitude error and the moment the controller commanded over it.
     const double attitude_error_rad = rec.control.attitude_error_rad.norm();
-    if (spell(attitude_error_rad > 0.5 * 3.14159265358979323846, t, inverted_since_s) + h > o.lost_attitude_s) {
+    if (spell(attitude_error_rad > 0.5 * math::kPi, t, inverted_since_s) + h > o.lost_attitude_s) {
       std::snprintf(reason, sizeof reason, "attitude error above 90 deg for more than %.4g s", o.lost_attitude_s);
       lose(t + h, reason);
     }

@@ -9,7 +9,6 @@
 #include <ostream>
 
 #include "aerobat/aero/coefficients.h"
-#include "aerobat/control/lie.h"
 #include "aerobat/error.h"
 #include "aerobat/io/coefficients.h"
 #include "aerobat/io/yaml_reader.h"

@@ -12,6 +12,7 @@
 
 #include "aerobat/aero/newton_solver.h"
 #include "aerobat/aero/thesis_solver.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
@@ -27,7 +28,7 @@ struct SweepOptions {
   double resolution_tolerance = 2e-3;
   bool regularise = true;     ///< return the regularised answer at flagged or unconverged angles
   int regularised_terms = 9;  ///< Fourier modes of the regularised answer
-  double max_continuation_step_rad = 2.0 * 3.14159265358979323846 / 180.0;
+  double max_continuation_step_rad = 2.0 * math::kPi / 180.0;
 };
 
 /// Fast, honest sweep of one plate. Returns one solution per requested angle, in the requested order.

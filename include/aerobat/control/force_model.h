@@ -1,13 +1,19 @@
-// The controller's copy of the simple force model (eqs. 2.7-2.14), templated for automatic
-// differentiation, with its analytic partial derivatives. Same constants and static wake (eq. 2.13) as
-// dynamics::SimpleModel; a 1e-30 (m/s)^2 floor under each square root keeps derivatives finite at zero
-// in-plane speed (a force change below 1e-15 N).
+// The controller's view of the simple force model (eqs. 2.7-2.14): the law of dynamics/simple_force.h
+// with its constants, the static wake (eq. 2.13) and the floored in-plane speeds (FlooredInPlaneSpeed:
+// derivatives stay finite at zero in-plane speed, for a force change below 1e-15 N), templated for
+// automatic differentiation, with its analytic partial derivatives.
 #pragma once
 
 #include "aerobat/aero/coefficients.h"
-#include "aerobat/control/lie.h"
+#include "aerobat/dynamics/simple_force.h"
+#include "aerobat/math/so3.h"
 
 namespace aerobat::control {
+
+// The controller's vocabulary from the math leaf.
+using math::Mat3;
+using math::Vec3;
+using math::value_of;
 
 class BacksteppingController;
 class BetaCoordinatedLookup;
@@ -20,9 +26,7 @@ struct ForceModel {
 
   template <typename S>
   S wake(const S& T) const {
-    using std::sqrt;
-    if (!(value_of(T) > 0.0)) return S(0);
-    return sqrt(S(2) * T / S(air_density_kg_m3 * disc_area_m2));
+    return dynamics::static_wake_mps(T, air_density_kg_m3 * disc_area_m2);
   }
 
   /// Body force F_b = [T, F_bv, F_bh] at body velocity w [m/s] and thrust T [N] (eqs. 2.11, 2.12, 2.14).
@@ -58,41 +62,23 @@ struct ForceModel {
   friend class BacksteppingController;
   friend class BetaCoordinatedLookup;
 
-  /// Wake v_p, x + v_p, and the in-plane speeds of eqs. 2.7-2.10 (with the 1e-30 floor).
+  /// Wake v_p, x + v_p, and the in-plane speeds of eqs. 2.7-2.10 (floored).
   template <typename S>
-  struct Speeds {
-    S vp, xp, n_h, n_hp, n_v, n_vp;
-  };
+  using Speeds = dynamics::InPlaneSpeeds<S>;
 
   template <typename S>
   Speeds<S> speeds(const Vec3<S>& w, const S& T) const {
-    using std::sqrt;
-    Speeds<S> s;
-    const S eps(1e-30);
-    s.vp = wake(T);
-    s.xp = w.x() + s.vp;
-    s.n_h = sqrt(w.x() * w.x() + w.z() * w.z() + eps);
-    s.n_hp = sqrt(s.xp * s.xp + w.z() * w.z() + eps);
-    s.n_v = sqrt(w.x() * w.x() + w.y() * w.y() + eps);
-    s.n_vp = sqrt(s.xp * s.xp + w.y() * w.y() + eps);
-    return s;
+    return dynamics::in_plane_speeds(w, wake(T), dynamics::FlooredInPlaneSpeed{});
   }
 
   template <typename S>
   Vec3<S> force_at(const Vec3<S>& w, const S& T, const Speeds<S>& s) const {
-    return Vec3<S>(T, -(S(k.k_v_kg_m) * s.n_v + S(k.k_vp_kg_m) * s.n_vp) * w.y(),
-                   -(S(k.k_h_kg_m) * s.n_h + S(k.k_hp_kg_m) * s.n_hp) * w.z());
+    return dynamics::simple_body_force_B_N(k, w, T, s);
   }
 
   template <typename S>
   Mat3<S> d_dw_at(const Vec3<S>& w, const Speeds<S>& s) const {
-    const S kh(k.k_h_kg_m), khp(k.k_hp_kg_m), kv(k.k_v_kg_m), kvp(k.k_vp_kg_m);
-    Mat3<S> J = Mat3<S>::Zero();
-    J(1, 0) = -(kv * w.x() / s.n_v + kvp * s.xp / s.n_vp) * w.y();
-    J(1, 1) = -(kv * (s.n_v + w.y() * w.y() / s.n_v) + kvp * (s.n_vp + w.y() * w.y() / s.n_vp));
-    J(2, 0) = -(kh * w.x() / s.n_h + khp * s.xp / s.n_hp) * w.z();
-    J(2, 2) = -(kh * (s.n_h + w.z() * w.z() / s.n_h) + khp * (s.n_hp + w.z() * w.z() / s.n_hp));
-    return J;
+    return dynamics::simple_body_force_d_dv(k, w, s);
   }
 
   /// (dF_b / dw)^T b from d_dw_at's four non-zero entries: the matrix product without its terms in
@@ -105,9 +91,7 @@ struct ForceModel {
 
   template <typename S>
   Vec3<S> d_dT_at(const Vec3<S>& w, const Speeds<S>& s) const {
-    if (!(value_of(s.vp) > 0.0)) return Vec3<S>(S(1), S(0), S(0));
-    const S dvp = S(1) / (S(air_density_kg_m3 * disc_area_m2) * s.vp);
-    return Vec3<S>(S(1), -S(k.k_vp_kg_m) * s.xp / s.n_vp * w.y() * dvp, -S(k.k_hp_kg_m) * s.xp / s.n_hp * w.z() * dvp);
+    return dynamics::simple_body_force_d_dT(k, air_density_kg_m3 * disc_area_m2, w, s);
   }
 };
 

@@ -7,22 +7,30 @@
 #include <functional>
 
 #include "aerobat/dynamics/vehicle.h"
+#include "aerobat/math/rk4.h"
 
 namespace aerobat::dynamics {
 
-/// One RK4 step of size h [s].
+/// k1 + 2 (k2 + k3) + k4 of four state derivatives, part by part (math/rk4.h).
+inline StateDerivative rk4_weighted_sum(const StateDerivative& k1, const StateDerivative& k2, const StateDerivative& k3,
+                                        const StateDerivative& k4) {
+  StateDerivative sum;
+  sum.p_dot_I_mps = math::rk4_weighted_sum(k1.p_dot_I_mps, k2.p_dot_I_mps, k3.p_dot_I_mps, k4.p_dot_I_mps);
+  sum.q_dot = math::rk4_weighted_sum(k1.q_dot, k2.q_dot, k3.q_dot, k4.q_dot);
+  sum.v_dot_B_mps2 = math::rk4_weighted_sum(k1.v_dot_B_mps2, k2.v_dot_B_mps2, k3.v_dot_B_mps2, k4.v_dot_B_mps2);
+  sum.w_dot_B_radps2 = math::rk4_weighted_sum(k1.w_dot_B_radps2, k2.w_dot_B_radps2, k3.w_dot_B_radps2, k4.w_dot_B_radps2);
+  return sum;
+}
+
+/// One RK4 step (math/rk4.h) of size h [s] on the rigid body, the quaternion renormalised after it.
 template <typename Dynamics>
 RigidBodyState rk4_step(const Dynamics& f, double t, const RigidBodyState& x, double h) {
-  const StateDerivative k1 = f(t, x);
-  const StateDerivative k2 = f(t + 0.5 * h, advance(x, k1, 0.5 * h));
-  const StateDerivative k3 = f(t + 0.5 * h, advance(x, k2, 0.5 * h));
-  const StateDerivative k4 = f(t + h, advance(x, k3, h));
-  StateDerivative sum;
-  sum.p_dot_I_mps = k1.p_dot_I_mps + 2.0 * (k2.p_dot_I_mps + k3.p_dot_I_mps) + k4.p_dot_I_mps;
-  sum.q_dot = k1.q_dot + 2.0 * (k2.q_dot + k3.q_dot) + k4.q_dot;
-  sum.v_dot_B_mps2 = k1.v_dot_B_mps2 + 2.0 * (k2.v_dot_B_mps2 + k3.v_dot_B_mps2) + k4.v_dot_B_mps2;
-  sum.w_dot_B_radps2 = k1.w_dot_B_radps2 + 2.0 * (k2.w_dot_B_radps2 + k3.w_dot_B_radps2) + k4.w_dot_B_radps2;
-  RigidBodyState next = advance(x, sum, h / 6.0);
+  RigidBodyState next = math::rk4_step(
+      t, x, h, [&](int, double t_stage, const RigidBodyState& x_stage) { return f(t_stage, x_stage); },
+      [](const RigidBodyState& s, const StateDerivative& d, double c) { return advance(s, d, c); },
+      [](const StateDerivative& k1, const StateDerivative& k2, const StateDerivative& k3, const StateDerivative& k4) {
+        return rk4_weighted_sum(k1, k2, k3, k4);
+      });
   next.q_IB.normalize();
   return next;
 }

@@ -1,19 +1,19 @@
-// The SO(3) maps of control/lie.h against answers that do not come from lie.h: the power series of the
+// The SO(3) maps of math/so3.h against answers that do not come from so3.h: the power series of the
 // exponential and of the inverse right Jacobian, Eigen's own angle-axis conversions (a second
 // implementation of Rodrigues' formula and of the logarithm), the closed form of the right Jacobian, and
 // central differences. Series and Jacobians as in J. Sola, J. Deray and D. Atchuthan, "A micro Lie theory
 // for state estimation in robotics", 2018 (docs/references.md, "SO(3) maps and their Jacobians").
 #include <gtest/gtest.h>
-#include <ceres/jet.h>  // lie.h only declares ceres::Jet (its installed header needs no Ceres)
+#include <ceres/jet.h>  // math/scalar.h only declares ceres::Jet (its installed header needs no Ceres)
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
-#include "aerobat/control/lie.h"
+#include "aerobat/math/so3.h"
 #include "test_support.h"
 
-namespace aerobat::control {
+namespace aerobat::math {
 namespace {
 
 using Eigen::Matrix3d;
@@ -98,7 +98,7 @@ double log_tolerance(double theta) {
   return kRounding * (1.0 + (s >= 1e-6 ? theta / s : 1.0));
 }
 
-TEST(Lie, HatTurnsACrossProductIntoAMatrixProductAndVeeUndoesIt) {
+TEST(So3, HatTurnsACrossProductIntoAMatrixProductAndVeeUndoesIt) {
   std::mt19937_64 rng(14);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 50; ++trial) {
@@ -109,7 +109,7 @@ TEST(Lie, HatTurnsACrossProductIntoAMatrixProductAndVeeUndoesIt) {
   }
 }
 
-TEST(Lie, VeeOfAnyMatrixIsTheVeeOfItsSkewPart) {
+TEST(So3, VeeOfAnyMatrixIsTheVeeOfItsSkewPart) {
   // vee((M - M^T) / 2): for M = hat(a) + S with S symmetric the answer is a whatever S is.
   const Vector3d a(0.3, -1.2, 2.5);
   Matrix3d S;
@@ -117,7 +117,7 @@ TEST(Lie, VeeOfAnyMatrixIsTheVeeOfItsSkewPart) {
   EXPECT_LT((vee<double>(Matrix3d(hat<double>(a) + S)) - a).norm(), kRounding);
 }
 
-TEST(Lie, ExponentialEqualsItsPowerSeriesAndEigensAngleAxisAtEveryAngleUpToPi) {
+TEST(So3, ExponentialEqualsItsPowerSeriesAndEigensAngleAxisAtEveryAngleUpToPi) {
   std::mt19937_64 rng(1);
   // Angles through both branches (series below 1e-4 rad) and up to pi.
   for (double theta : {0.0, 1e-12, 1e-8, 5e-5, 9.999e-5, 1.0001e-4, 1e-3, 0.1, 1.0, 2.0, 3.0, kPi - 1e-4, kPi - 1e-9, kPi}) {
@@ -132,7 +132,7 @@ TEST(Lie, ExponentialEqualsItsPowerSeriesAndEigensAngleAxisAtEveryAngleUpToPi) {
   }
 }
 
-TEST(Lie, LogarithmInvertsTheExponentialBelowPiAndEqualsEigensAngleAxis) {
+TEST(So3, LogarithmInvertsTheExponentialBelowPiAndEqualsEigensAngleAxis) {
   std::mt19937_64 rng(2);
   // log(exp(w)) = w for |w| < pi, on the series branch (below 1e-3 rad), the vee branch and the
   // half-turn branch (sin(theta) < 1e-6).
@@ -149,7 +149,7 @@ TEST(Lie, LogarithmInvertsTheExponentialBelowPiAndEqualsEigensAngleAxis) {
   }
 }
 
-TEST(Lie, ExponentialOfTheLogarithmGivesBackTheRotationNearZeroAndNearPi) {
+TEST(So3, ExponentialOfTheLogarithmGivesBackTheRotationNearZeroAndNearPi) {
   std::mt19937_64 rng(3);
   // Exactly pi included: Eigen's half turn about a random axis carries sin(pi) ~ 1e-16 of rounding in its
   // skew part, from which no axis can be read (before issue 14, log_so3 returned a wrong axis there, with
@@ -164,7 +164,7 @@ TEST(Lie, ExponentialOfTheLogarithmGivesBackTheRotationNearZeroAndNearPi) {
   }
 }
 
-TEST(Lie, LogarithmOfAHalfTurnAboutACoordinateAxisIsPiAboutThatAxis) {
+TEST(So3, LogarithmOfAHalfTurnAboutACoordinateAxisIsPiAboutThatAxis) {
   // A half turn about axis n is R = 2 n n^T - I exactly (Rodrigues at theta = pi), with vee(R) = 0: the
   // angle must come out as pi and the axis from the symmetric part, n n^T = (R + I) / 2 (up to sign).
   for (const Vector3d& n : {Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1), Vector3d(0.6, 0.8, 0),
@@ -178,7 +178,7 @@ TEST(Lie, LogarithmOfAHalfTurnAboutACoordinateAxisIsPiAboutThatAxis) {
   }
 }
 
-TEST(Lie, InverseRightJacobianEqualsItsBernoulliSeriesOnBothBranches) {
+TEST(So3, InverseRightJacobianEqualsItsBernoulliSeriesOnBothBranches) {
   std::mt19937_64 rng(4);
   // The series is truncated after B_20: below |w| = 1 it is exact to rounding.
   for (double theta : {0.0, 1e-9, 1e-5, 9.99e-4, 1.001e-3, 1e-2, 0.3, 1.0}) {
@@ -192,7 +192,7 @@ TEST(Lie, InverseRightJacobianEqualsItsBernoulliSeriesOnBothBranches) {
   }
 }
 
-TEST(Lie, InverseRightJacobianInvertsTheRightJacobianUpToNearPi) {
+TEST(So3, InverseRightJacobianInvertsTheRightJacobianUpToNearPi) {
   std::mt19937_64 rng(5);
   for (double theta : {1e-2, 0.5, 1.0, 2.0, 3.0, kPi - 1e-2}) {
     for (int trial = 0; trial < 5; ++trial) {
@@ -206,7 +206,7 @@ TEST(Lie, InverseRightJacobianInvertsTheRightJacobianUpToNearPi) {
   }
 }
 
-TEST(Lie, InverseRightJacobianIsTheDerivativeOfTheLogarithmUnderARightPerturbation) {
+TEST(So3, InverseRightJacobianIsTheDerivativeOfTheLogarithmUnderARightPerturbation) {
   // log(exp(w) exp(d)) = w + J_r^{-1}(w) d + O(d^2): column k of J_r^{-1}(w) by central differences of
   // Eigen's log along d = +-h e_k. This is the kinematics the controller uses, psi' = J_r^{-1}(psi) e_w for
   // R_d^T R = exp(psi) moving by (R_d^T R)' = (R_d^T R) hat(e_w) (docs/control.md, section 4).
@@ -236,7 +236,7 @@ TEST(Lie, InverseRightJacobianIsTheDerivativeOfTheLogarithmUnderARightPerturbati
   }
 }
 
-TEST(Lie, TheRotationVectorIsALeftEigenvectorOfTheInverseRightJacobian) {
+TEST(So3, TheRotationVectorIsALeftEigenvectorOfTheInverseRightJacobian) {
   // psi^T J_r^{-1}(psi) = psi^T because psi^T hat(psi) = 0: what makes d/dt |psi|^2 / 2 = psi . e_w
   // (docs/control.md, section 4).
   std::mt19937_64 rng(7);
@@ -248,7 +248,7 @@ TEST(Lie, TheRotationVectorIsALeftEigenvectorOfTheInverseRightJacobian) {
   }
 }
 
-TEST(Lie, LogarithmDifferentiatedByJetsEqualsTheInverseRightJacobianTimesTheRate) {
+TEST(So3, LogarithmDifferentiatedByJetsEqualsTheInverseRightJacobianTimesTheRate) {
   // The controller differentiates psi = log(R_d^T R) with first-order Jets. Along R(t) = R0 exp(t hat(w))
   // the rate of log R is J_r^{-1}(log R0) w at t = 0: compare the Jet's derivative with that product.
   using J1 = ceres::Jet<double, 1>;
@@ -273,4 +273,4 @@ TEST(Lie, LogarithmDifferentiatedByJetsEqualsTheInverseRightJacobianTimesTheRate
 }
 
 }  // namespace
-}  // namespace aerobat::control
+}  // namespace aerobat::math

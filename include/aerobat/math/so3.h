@@ -1,34 +1,15 @@
-// SO(3) helpers templated on the scalar (double, or ceres::Jet for automatic differentiation):
-// hat/vee, exponential and logarithm with small-angle branches, and the inverse right Jacobian.
+// The math leaf's SO(3) (docs/architecture.md: math/ includes nothing of the library): hat/vee, the
+// exponential and its Rodrigues coefficients, the logarithm with small-angle branches, and the inverse
+// right Jacobian, templated on the scalar (double, ceres::Jet, math::Taylor2).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
 
-// Declared, not included: value_of below must see ceres::Jet when these templates are defined (a Jet's
-// only associated namespace is ceres, so a later overload would not be found), but an installed header
-// must not need Ceres, which the library links privately (docs/install.md, "The public headers"). A
-// translation unit that differentiates with Jets includes <ceres/jet.h> itself; this matches Ceres's own
-// ceres/jet_fwd.h.
-namespace ceres {
-template <typename T, int N>
-struct Jet;
-}  // namespace ceres
+#include "aerobat/math/scalar.h"
 
-namespace aerobat::control {
-
-template <typename S>
-using Vec3 = Eigen::Matrix<S, 3, 1>;
-template <typename S>
-using Mat3 = Eigen::Matrix<S, 3, 3>;
-
-/// The plain value of a scalar, through any nesting of Jets.
-inline double value_of(double x) { return x; }
-template <typename T, int N>
-double value_of(const ceres::Jet<T, N>& x) {
-  return value_of(x.a);
-}
+namespace aerobat::math {
 
 template <typename S>
 Mat3<S> hat(const Vec3<S>& w) {
@@ -43,24 +24,36 @@ Vec3<S> vee(const Mat3<S>& m) {
   return Vec3<S>(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)) * S(0.5);
 }
 
-/// exp(hat(w)) (Rodrigues), with Taylor series below 1e-4 rad.
+/// Below this squared angle [rad^2] (an angle of 1e-4 rad) the Rodrigues coefficients come from their
+/// Taylor series: the truncation error is below theta^6 / 5040 ~ 2e-28, and the closed forms' cancellation
+/// in 1 - cos(theta) would cost digits.
+constexpr double kRodriguesSeriesBelowTheta2 = 1e-8;
+
+/// The coefficients of exp(hat(w)) = I + a hat(w) + b hat(w)^2 at theta^2 = |w|^2:
+/// a = sin(theta) / theta, b = (1 - cos(theta)) / theta^2.
 template <typename S>
-Mat3<S> exp_so3(const Vec3<S>& w) {
+struct RodriguesCoefficients {
+  S a, b;
+};
+
+template <typename S>
+RodriguesCoefficients<S> rodrigues_coefficients(const S& theta2) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const S theta2 = w.squaredNorm();
-  S a, b;
-  if (value_of(theta2) < 1e-8) {
-    a = S(1) - theta2 / S(6) + theta2 * theta2 / S(120);
-    b = S(0.5) - theta2 / S(24) + theta2 * theta2 / S(720);
-  } else {
-    const S theta = sqrt(theta2);
-    a = sin(theta) / theta;
-    b = (S(1) - cos(theta)) / theta2;
+  if (value_of(theta2) < kRodriguesSeriesBelowTheta2) {
+    return {S(1) - theta2 / S(6) + theta2 * theta2 / S(120), S(0.5) - theta2 / S(24) + theta2 * theta2 / S(720)};
   }
+  const S theta = sqrt(theta2);
+  return {sin(theta) / theta, (S(1) - cos(theta)) / theta2};
+}
+
+/// exp(hat(w)) (Rodrigues).
+template <typename S>
+Mat3<S> exp_so3(const Vec3<S>& w) {
+  const RodriguesCoefficients<S> c = rodrigues_coefficients(S(w.squaredNorm()));
   const Mat3<S> W = hat(w);
-  return Mat3<S>::Identity() + a * W + b * W * W;
+  return Mat3<S>::Identity() + c.a * W + c.b * W * W;
 }
 
 /// log of a rotation as a rotation vector (angle <= pi), with series below 1e-3 rad. The angle comes
@@ -112,4 +105,4 @@ Mat3<S> inverse_right_jacobian(const Vec3<S>& psi) {
   return Mat3<S>::Identity() + S(0.5) * P + k * P * P;
 }
 
-}  // namespace aerobat::control
+}  // namespace aerobat::math

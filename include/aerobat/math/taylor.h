@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace aerobat::control {
+namespace aerobat::math {
 
 struct Taylor2 {
   double v = 0.0, d1 = 0.0, d2 = 0.0;
@@ -56,14 +56,14 @@ inline Taylor2 atan2(const Taylor2& y, const Taylor2& x) {
 }
 inline double value_of(const Taylor2& x) { return x.v; }
 
-}  // namespace aerobat::control
+}  // namespace aerobat::math
 
 namespace Eigen {
 template <>
-struct NumTraits<aerobat::control::Taylor2> : GenericNumTraits<aerobat::control::Taylor2> {
-  using Real = aerobat::control::Taylor2;
-  using NonInteger = aerobat::control::Taylor2;
-  using Nested = aerobat::control::Taylor2;
+struct NumTraits<aerobat::math::Taylor2> : GenericNumTraits<aerobat::math::Taylor2> {
+  using Real = aerobat::math::Taylor2;
+  using NonInteger = aerobat::math::Taylor2;
+  using Nested = aerobat::math::Taylor2;
   enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 3, AddCost = 3, MulCost = 9 };
   static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
   static inline Real dummy_precision() { return Real(1e-12); }
@@ -72,11 +72,11 @@ struct NumTraits<aerobat::control::Taylor2> : GenericNumTraits<aerobat::control:
   static inline int digits10() { return std::numeric_limits<double>::digits10; }
 };
 template <typename BinaryOp>
-struct ScalarBinaryOpTraits<aerobat::control::Taylor2, double, BinaryOp> {
-  using ReturnType = aerobat::control::Taylor2;
+struct ScalarBinaryOpTraits<aerobat::math::Taylor2, double, BinaryOp> {
+  using ReturnType = aerobat::math::Taylor2;
 };
 template <typename BinaryOp>
-struct ScalarBinaryOpTraits<double, aerobat::control::Taylor2, BinaryOp> {
-  using ReturnType = aerobat::control::Taylor2;
+struct ScalarBinaryOpTraits<double, aerobat::math::Taylor2, BinaryOp> {
+  using ReturnType = aerobat::math::Taylor2;
 };
 }  // namespace Eigen
