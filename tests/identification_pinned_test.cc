@@ -23,11 +23,14 @@ namespace {
 /// Relative agreement of every value and standard error with the recorded one: issue 19's bound.
 /// The faster code gives the same residuals and Jacobians bit for bit, so the solver takes the same
 /// steps and the values are equal; the standard errors come from another QR of the same Jacobian and
-/// agree to about 1e-13. Note that on the noise-free logs (clean, bench 60 s) the standard errors,
-/// 1e-12 of the values, are rounding noise: a change of rounding anywhere in the solve (measured:
-/// Eigen's sparse Cholesky in place of SuiteSparse's) moves them by several per cent while the values
-/// stay within 1e-10, so these two pins also hold the solver's path to what it was.
+/// agree to about 1e-13.
 constexpr double kPinnedRelative = 1e-9;
+/// On the noise-free logs (clean, bench 60 s) the residuals at the optimum are rounding, and so are the
+/// standard errors (1e-12 to 3e-10 of the values): a change of rounding anywhere moves them by several
+/// per cent while the values stay within 1e-10 (measured twice: Eigen's sparse Cholesky in place of
+/// SuiteSparse's; the one rigid-body source of issue 15, whose inertia products Eigen sums in another
+/// order for Jets). There they are held below this fraction of the value, not pinned.
+constexpr double kRoundingStandardErrorRelative = 1e-8;
 
 const geometry::Planform& nexus() {
   static const geometry::Planform planform = testing::shipped_planform("nexus");
@@ -68,6 +71,7 @@ const FlightLog& noisy_log() {
 /// Value and standard error of each parameter, in the result's order.
 struct Pinned {
   std::vector<double> value, standard_error;
+  bool noise_free = false;  ///< the standard errors are rounding: bounded, not pinned
 };
 
 void expect_pinned(const std::string& name, const IdentificationResult& r, const Pinned& expected) {
@@ -88,14 +92,19 @@ void expect_pinned(const std::string& name, const IdentificationResult& r, const
   for (std::size_t i = 0; i < expected.value.size(); ++i) {
     const Parameter& p = r.parameters[i];
     EXPECT_NEAR(p.value, expected.value[i], kPinnedRelative * std::abs(expected.value[i])) << p.name;
-    EXPECT_NEAR(p.standard_error, expected.standard_error[i], kPinnedRelative * std::abs(expected.standard_error[i])) << p.name;
+    if (expected.noise_free) {
+      EXPECT_LT(p.standard_error, kRoundingStandardErrorRelative * std::abs(expected.value[i])) << p.name;
+    } else {
+      EXPECT_NEAR(p.standard_error, expected.standard_error[i], kPinnedRelative * std::abs(expected.standard_error[i])) << p.name;
+    }
   }
 }
 
-TEST(IdentificationPinned, TheCleanLogGivesTheRecordedEstimatesAndStandardErrors) {
+TEST(IdentificationPinned, TheCleanLogGivesTheRecordedEstimatesAndStandardErrorsAtRoundingLevel) {
   expect_pinned("clean", identify(clean_log(), nexus(), IdentifyOptions{}),
                 {{0.4863210750533305, 0.27791052104447805, 0.036924950177610792, 0.076294322565743949},
-                 {1.1196601918273465e-12, 5.9138772655415753e-13, 3.2386179651249012e-12, 1.629692250888392e-12}});
+                 {1.1196601918273465e-12, 5.9138772655415753e-13, 3.2386179651249012e-12, 1.629692250888392e-12},
+                 /*noise_free=*/true});
 }
 
 TEST(IdentificationPinned, TheNoisyLogGivesTheRecordedEstimatesAndStandardErrorsUnderEitherLoss) {
@@ -140,7 +149,8 @@ TEST(IdentificationPinned, TheBenchmarksSixtySecondLogGivesTheRecordedEstimates)
 #endif
   expect_pinned("bench 60 s", identify(helix_log(60.0, 0.01, "[0.3, -0.2, 0.1]"), nexus(), IdentifyOptions{}),
                 {{0.48632107513151673, 0.27791052100403152, 0.03692495002735191, 0.076294322638849693},
-                 {7.5337894302845795e-13, 3.8986038019574396e-13, 8.8831042751778378e-12, 4.4270205588748193e-12}});
+                 {7.5337894302845795e-13, 3.8986038019574396e-13, 8.8831042751778378e-12, 4.4270205588748193e-12},
+                 /*noise_free=*/true});
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "aerobat/dynamics/rigid_body.h"
 #include "aerobat/error.h"
 
 namespace aerobat::dynamics {
@@ -64,10 +65,8 @@ Wrench Vehicle::applied_wrench(const RigidBodyState& s, const Inputs& in) const 
 }
 
 void kinematics(const RigidBodyState& s, StateDerivative& d) {
-  d.p_dot_I_mps = s.q_IB.normalized() * s.v_B_mps;  // p' = R v
-  const Eigen::Quaterniond w(0.0, s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z());
-  const Eigen::Quaterniond q_dot = s.q_IB * w;  // q' = q (0, w) / 2, i.e. R' = R hat(w)
-  d.q_dot = 0.5 * Eigen::Vector4d(q_dot.w(), q_dot.x(), q_dot.y(), q_dot.z());
+  d.p_dot_I_mps = position_rate_I_mps(s.q_IB.normalized(), s.v_B_mps);  // eq. 3.3
+  d.q_dot = quaternion_rate(s.q_IB, s.w_B_radps);
 }
 
 StateDerivative Vehicle::derivative(const RigidBodyState& s, const Inputs& in) const {
@@ -84,13 +83,13 @@ StateDerivative Vehicle::derivative(const RigidBodyState& s, const Inputs& in) c
   StateDerivative d;
   kinematics(s, d);
   const Wrench w = applied_wrench(s, in);
-  const Eigen::Vector3d gravity_B = s.q_IB.normalized().conjugate() * Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2);
-  // Eq. 3.4: m v' = -w x m v + F.
-  d.v_dot_B_mps2 = -s.w_B_radps.cross(s.v_B_mps) + w.force_B_N / mass_kg_ + gravity_B;
-  // Eq. 3.6: J w' = -w x (J w + J_r w_r) + M, with the rotor's angular momentum along +x_B.
-  Eigen::Vector3d H = J_ * s.w_B_radps;
-  if (options_.gyroscopic) H += propeller_.rotor_angular_momentum_B(saturate(in).thrust_N);
-  d.w_dot_B_radps2 = J_inverse_ * (-s.w_B_radps.cross(H) + w.moment_B_Nm);
+  // Eqs. 3.4-3.6 (rigid_body.h), with the rotor's angular momentum along +x_B.
+  const Eigen::Vector3d gravity_B = gravity_B_mps2(s.q_IB.normalized(), kStandardGravity_mps2);
+  d.v_dot_B_mps2 = velocity_rate_B_mps2(s.w_B_radps, s.v_B_mps, w.force_B_N, mass_kg_, gravity_B);
+  const Eigen::Vector3d rotor_momentum_B =
+      options_.gyroscopic ? propeller_.rotor_angular_momentum_B(saturate(in).thrust_N) : Eigen::Vector3d::Zero();
+  d.w_dot_B_radps2 = angular_acceleration_B_radps2(J_, J_inverse_, s.w_B_radps,
+                                                   options_.gyroscopic ? &rotor_momentum_B : nullptr, w.moment_B_Nm);
   return d;
 }
 

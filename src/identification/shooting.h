@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aerobat/dynamics/propeller.h"
+#include "aerobat/dynamics/rigid_body.h"
 #include "aerobat/dynamics/simple_force.h"
 #include "aerobat/error.h"
 #include "aerobat/identification/flight_log.h"
@@ -53,16 +54,6 @@ struct Model {
   int parameter_count() const { return 4 + (thrust_gain ? 1 : 0) + (damping ? 3 : 0); }
 };
 
-/// Rotates v by the unit quaternion q (w, x, y, z): q v q*.
-template <typename T>
-void rotate(const T* q, const T* v, T* out) {
-  const T w = q[0], x = q[1], y = q[2], z = q[3];
-  const T tx = T(2) * (y * v[2] - z * v[1]), ty = T(2) * (z * v[0] - x * v[2]), tz = T(2) * (x * v[1] - y * v[0]);
-  out[0] = v[0] + w * tx + (y * tz - z * ty);
-  out[1] = v[1] + w * ty + (z * tx - x * tz);
-  out[2] = v[2] + w * tz + (x * ty - y * tx);
-}
-
 /// Body force F_b(v; theta) of the simple model (eqs. 2.11-2.14, dynamics/simple_force.h, with the
 /// floored speeds of the differentiated users) with the optional terms.
 template <typename T>
@@ -94,31 +85,24 @@ void derivative_split(const Model& m, const TQ* qw, const TV* pv, const TV* thet
   TQ q[4] = {qw[0], qw[1], qw[2], qw[3]};
   const TQ norm = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (TQ& c : q) c /= norm;
-  const TV* v = pv + 3;
-  const TQ* w = qw + 4;
-  const TV q_wide[4] = {widen(q[0]), widen(q[1]), widen(q[2]), widen(q[3])};
-  rotate(q_wide, v, dpv);  // p' = R v
-  dqw[0] = TQ(-0.5) * (qw[1] * w[0] + qw[2] * w[1] + qw[3] * w[2]);
-  dqw[1] = TQ(0.5) * (qw[0] * w[0] + qw[2] * w[2] - qw[3] * w[1]);
-  dqw[2] = TQ(0.5) * (qw[0] * w[1] + qw[3] * w[0] - qw[1] * w[2]);
-  dqw[3] = TQ(0.5) * (qw[0] * w[2] + qw[1] * w[1] - qw[2] * w[0]);
+  const Eigen::Quaternion<TQ> q_unit(q[0], q[1], q[2], q[3]);
+  const Eigen::Quaternion<TV> q_unit_wide(widen(q[0]), widen(q[1]), widen(q[2]), widen(q[3]));
+  const math::Vec3<TQ> w(qw[4], qw[5], qw[6]);
+  const math::Vec3<TV> v(pv[3], pv[4], pv[5]);
+  // The rigid body's equations (dynamics/rigid_body.h): (q, w) in TQ alone, (p, v) in TV.
+  const math::Vec3<TV> p_dot = dynamics::position_rate_I_mps(q_unit_wide, v);
+  const Eigen::Matrix<TQ, 4, 1> q_dot = dynamics::quaternion_rate(Eigen::Quaternion<TQ>(qw[0], qw[1], qw[2], qw[3]), w);
   TV F[3];
-  body_force(m, v, theta, thrust, F);
-  const TQ q_conj[4] = {q[0], -q[1], -q[2], -q[3]};
-  const TQ g_I[3] = {TQ(0), TQ(0), TQ(kGravity)};
-  TQ g_B[3];
-  rotate(q_conj, g_I, g_B);
-  const TV w_wide[3] = {widen(w[0]), widen(w[1]), widen(w[2])};
-  const TV wxv[3] = {w_wide[1] * v[2] - w_wide[2] * v[1], w_wide[2] * v[0] - w_wide[0] * v[2], w_wide[0] * v[1] - w_wide[1] * v[0]};
-  for (int i = 0; i < 3; ++i) dpv[3 + i] = -wxv[i] + F[i] / TV(m.mass) + widen(g_B[i]);
+  body_force(m, pv + 3, theta, thrust, F);
+  const math::Vec3<TQ> g_B = dynamics::gravity_B_mps2(q_unit, kGravity);
+  const math::Vec3<TV> v_dot = dynamics::velocity_rate_B_mps2(
+      math::Vec3<TV>(widen(w[0]), widen(w[1]), widen(w[2])), v, math::Vec3<TV>(F[0], F[1], F[2]), m.mass,
+      math::Vec3<TV>(widen(g_B[0]), widen(g_B[1]), widen(g_B[2])));
   const Eigen::Vector3d h_r = m.rotor.rotor_angular_momentum_B(thrust);
-  TQ H[3];
-  for (int i = 0; i < 3; ++i) H[i] = TQ(m.J(i, 0)) * w[0] + TQ(m.J(i, 1)) * w[1] + TQ(m.J(i, 2)) * w[2] + TQ(h_r[i]);
-  const TQ torque[3] = {-(w[1] * H[2] - w[2] * H[1]) + TQ(moment[0]), -(w[2] * H[0] - w[0] * H[2]) + TQ(moment[1]),
-                        -(w[0] * H[1] - w[1] * H[0]) + TQ(moment[2])};
-  for (int i = 0; i < 3; ++i) {
-    dqw[4 + i] = TQ(m.J_inverse(i, 0)) * torque[0] + TQ(m.J_inverse(i, 1)) * torque[1] + TQ(m.J_inverse(i, 2)) * torque[2];
-  }
+  const math::Vec3<TQ> w_dot =
+      dynamics::angular_acceleration_B_radps2(m.J, m.J_inverse, w, &h_r, math::Vec3<TQ>(TQ(moment[0]), TQ(moment[1]), TQ(moment[2])));
+  for (int i = 0; i < 4; ++i) dqw[i] = q_dot[i];
+  for (int i = 0; i < 3; ++i) dqw[4 + i] = w_dot[i], dpv[i] = p_dot[i], dpv[3 + i] = v_dot[i];
 }
 
 /// The thrust at RK4's stages 2, 3 and 4 of the step from sample i: from the logged polynomial
@@ -348,15 +332,17 @@ inline Rotation logged_rotation(const FlightLog& log, std::size_t i, double s) {
 /// the model lacks (the finite-section plant's) then cannot spoil the force fit.
 template <typename T>
 void translational_derivative(const Model& m, const T* x, const T* theta, double thrust, const Rotation& r, T* dx) {
-  const T q[4] = {T(r.q.w()), T(r.q.x()), T(r.q.y()), T(r.q.z())};
-  rotate(q, x + 3, dx);
+  const Eigen::Quaternion<T> q(T(r.q.w()), T(r.q.x()), T(r.q.y()), T(r.q.z()));
+  const math::Vec3<T> v(x[3], x[4], x[5]);
   T F[3];
   body_force(m, x + 3, theta, thrust, F);
-  const Eigen::Vector3d g_B = r.q.conjugate() * Eigen::Vector3d(0, 0, kGravity);
-  const T* v = x + 3;
-  const T w[3] = {T(r.w.x()), T(r.w.y()), T(r.w.z())};
-  const T wxv[3] = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2], w[0] * v[1] - w[1] * v[0]};
-  for (int i = 0; i < 3; ++i) dx[3 + i] = -wxv[i] + F[i] / T(m.mass) + T(g_B[i]);
+  const Eigen::Vector3d g_B = dynamics::gravity_B_mps2(r.q, kGravity);
+  // The rigid body's translational equations (dynamics/rigid_body.h, eqs. 3.3-3.4).
+  const math::Vec3<T> p_dot = dynamics::position_rate_I_mps(q, v);
+  const math::Vec3<T> v_dot = dynamics::velocity_rate_B_mps2(math::Vec3<T>(T(r.w.x()), T(r.w.y()), T(r.w.z())), v,
+                                                             math::Vec3<T>(F[0], F[1], F[2]), m.mass,
+                                                             math::Vec3<T>(T(g_B[0]), T(g_B[1]), T(g_B[2])));
+  for (int i = 0; i < 3; ++i) dx[i] = p_dot[i], dx[3 + i] = v_dot[i];
 }
 
 template <typename T>
