@@ -47,9 +47,10 @@ template <typename S>
 math::Vec3<S> angular_acceleration_B_radps2(const Eigen::Matrix3d& J_kg_m2, const Eigen::Matrix3d& J_inverse,
                                             const math::Vec3<S>& w_B_radps, const Eigen::Vector3d* rotor_momentum_B,
                                             const math::Vec3<S>& moment_B_Nm) {
-  math::Vec3<S> H = J_kg_m2.template cast<S>() * w_B_radps;
-  if (rotor_momentum_B) H += rotor_momentum_B->template cast<S>();
-  return J_inverse.template cast<S>() * (-w_B_radps.cross(H) + moment_B_Nm);
+  // The inertia multiplies S directly (Ceres declares double x Jet): no Jet copy of the matrices.
+  math::Vec3<S> H = J_kg_m2 * w_B_radps;
+  if (rotor_momentum_B) H += *rotor_momentum_B;
+  return J_inverse * math::Vec3<S>(-w_B_radps.cross(H) + moment_B_Nm);
 }
 
 }  // namespace aerobat::dynamics

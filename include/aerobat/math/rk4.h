@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 
 namespace aerobat::math {
 
@@ -33,21 +34,31 @@ V rk4_weighted_sum(const V& k1, const V& k2, const V& k3, const V& k4) {
   return V(k1 + 2.0 * (k2 + k3) + k4);
 }
 
+namespace detail {
+// Built element by element in the array's initialiser: a Jet's default constructor zero-fills its
+// lanes, which a loop over a default-constructed array would pay for once more per stage.
+template <typename S, std::size_t N, std::size_t... I>
+std::array<S, N> weighted_sum(const std::array<S, N>& k1, const std::array<S, N>& k2, const std::array<S, N>& k3,
+                              const std::array<S, N>& k4, std::index_sequence<I...>) {
+  return {{(k1[I] + S(2) * (k2[I] + k3[I]) + k4[I])...}};
+}
+template <typename S, std::size_t N, std::size_t... I>
+std::array<S, N> advance(const std::array<S, N>& x, const std::array<S, N>& k, const S& c, std::index_sequence<I...>) {
+  return {{(x[I] + c * k[I])...}};
+}
+}  // namespace detail
+
 /// The same for an array of scalars S (double or ceres::Jet), with the weight as an S.
 template <typename S, std::size_t N>
 std::array<S, N> rk4_weighted_sum(const std::array<S, N>& k1, const std::array<S, N>& k2, const std::array<S, N>& k3,
                                   const std::array<S, N>& k4) {
-  std::array<S, N> out;
-  for (std::size_t j = 0; j < N; ++j) out[j] = k1[j] + S(2) * (k2[j] + k3[j]) + k4[j];
-  return out;
+  return detail::weighted_sum(k1, k2, k3, k4, std::make_index_sequence<N>{});
 }
 
 /// x + c k for an array of scalars S, with the step as an S.
 template <typename S, std::size_t N>
 std::array<S, N> rk4_advance(const std::array<S, N>& x, const std::array<S, N>& k, double c) {
-  std::array<S, N> out;
-  for (std::size_t j = 0; j < N; ++j) out[j] = x[j] + S(c) * k[j];
-  return out;
+  return detail::advance(x, k, S(c), std::make_index_sequence<N>{});
 }
 
 }  // namespace aerobat::math
