@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -103,6 +104,41 @@ double CsvFile::number(std::size_t row, std::size_t col) const {
   double v = 0.0;
   if (!parse_decimal(cell, v)) throw InputError(path_, lines_[row], columns_[col], "not a number", cell);
   return v;
+}
+
+namespace {
+
+void append_number(std::string& line, double value, int precision) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+  line += buffer;
+}
+
+}  // namespace
+
+std::string csv_row(const std::vector<double>& values, int precision) {
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    append_number(line, values[i], precision);
+  }
+  return line + '\n';
+}
+
+std::string csv_row(const std::vector<double>& values, const std::vector<int>& precision) {
+  AEROBAT_ASSERT(precision.size() == values.size(), "one precision per cell: " << precision.size() << " for " << values.size());
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    append_number(line, values[i], precision[i]);
+  }
+  return line + '\n';
+}
+
+std::string csv_header(const std::vector<std::string>& names) {
+  std::string line;
+  for (std::size_t i = 0; i < names.size(); ++i) line += (i ? "," : "") + names[i];
+  return line + '\n';
 }
 
 }  // namespace aerobat::io

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -58,12 +59,48 @@ std::string g17(double v) {
   return buffer;
 }
 
-const char* const kRunsHeader =
-    "run,position_error_x_m,position_error_y_m,position_error_z_m,velocity_error_x_mps,velocity_error_y_mps,"
-    "velocity_error_z_mps,attitude_error_x_rad,attitude_error_y_rad,attitude_error_z_rad,k_h_scale,k_hp_scale,"
-    "k_v_scale,k_vp_scale,mass_scale,inertia_scale,noise_seed,diverged,diverged_at_s,success,rms_position_error_m,"
-    "max_position_error_after_transient_m,max_attitude_error_rad,peak_moment_Nm,thrust_saturated_s";
-constexpr int kRunsColumns = 25;
+// The runs file's columns, in file order: the one list its writer (row) and reader (parse_runs_file) use.
+// Every cell is written with %.17g (the run index, seed and flags print as integers).
+#define AEROBAT_RUNS_COLUMNS(X)                                                                           \
+  X(run) X(position_error_x_m) X(position_error_y_m) X(position_error_z_m) X(velocity_error_x_mps)         \
+  X(velocity_error_y_mps) X(velocity_error_z_mps) X(attitude_error_x_rad) X(attitude_error_y_rad)           \
+  X(attitude_error_z_rad) X(k_h_scale) X(k_hp_scale) X(k_v_scale) X(k_vp_scale) X(mass_scale)               \
+  X(inertia_scale) X(noise_seed) X(diverged) X(diverged_at_s) X(success) X(rms_position_error_m)            \
+  X(max_position_error_after_transient_m) X(max_attitude_error_rad) X(peak_moment_Nm) X(thrust_saturated_s)
+
+enum class RunsColumn : std::size_t {
+#define AEROBAT_RUNS_COLUMN_ENUMERATOR(name) name,
+  AEROBAT_RUNS_COLUMNS(AEROBAT_RUNS_COLUMN_ENUMERATOR)
+#undef AEROBAT_RUNS_COLUMN_ENUMERATOR
+};
+const char* const kRunsColumnNames[] = {
+#define AEROBAT_RUNS_COLUMN_NAME(name) #name,
+    AEROBAT_RUNS_COLUMNS(AEROBAT_RUNS_COLUMN_NAME)
+#undef AEROBAT_RUNS_COLUMN_NAME
+};
+constexpr std::size_t kRunsColumns = sizeof kRunsColumnNames / sizeof kRunsColumnNames[0];
+constexpr int kRunsPrecision = 17;
+
+/// One row of the runs file: the cells by column name.
+class RunsRow {
+ public:
+  double& operator[](RunsColumn c) { return cells_[static_cast<std::size_t>(c)]; }
+  double operator[](RunsColumn c) const { return cells_[static_cast<std::size_t>(c)]; }
+  std::vector<double>& cells() { return cells_; }
+  const std::vector<double>& cells() const { return cells_; }
+
+ private:
+  std::vector<double> cells_ = std::vector<double>(kRunsColumns);
+};
+
+/// The header line, without its line end.
+const std::string& runs_header() {
+  static const std::string header = [] {
+    const std::string line = io::csv_header(std::vector<std::string>(std::begin(kRunsColumnNames), std::end(kRunsColumnNames)));
+    return line.substr(0, line.size() - 1);
+  }();
+  return header;
+}
 
 std::string spec_text(const Scenario& sc, const MonteCarloSpec& s) {
   std::ostringstream os;
@@ -78,28 +115,43 @@ std::string spec_text(const Scenario& sc, const MonteCarloSpec& s) {
   return os.str();
 }
 
+/// The row's line, without its line end.
 std::string row(const MonteCarloRun& r) {
-  std::ostringstream os;
-  os << r.index;
-  for (int i = 0; i < 3; ++i) os << ',' << g17(r.position_error_m[i]);
-  for (int i = 0; i < 3; ++i) os << ',' << g17(r.velocity_error_mps[i]);
-  for (int i = 0; i < 3; ++i) os << ',' << g17(r.attitude_error_rad[i]);
+  using C = RunsColumn;
+  RunsRow v;
+  v[C::run] = static_cast<double>(r.index);
+  v[C::position_error_x_m] = r.position_error_m.x();
+  v[C::position_error_y_m] = r.position_error_m.y();
+  v[C::position_error_z_m] = r.position_error_m.z();
+  v[C::velocity_error_x_mps] = r.velocity_error_mps.x();
+  v[C::velocity_error_y_mps] = r.velocity_error_mps.y();
+  v[C::velocity_error_z_mps] = r.velocity_error_mps.z();
+  v[C::attitude_error_x_rad] = r.attitude_error_rad.x();
+  v[C::attitude_error_y_rad] = r.attitude_error_rad.y();
+  v[C::attitude_error_z_rad] = r.attitude_error_rad.z();
   const PlantPerturbation& p = r.plant;
-  for (double v : {p.k_h_scale, p.k_hp_scale, p.k_v_scale, p.k_vp_scale, p.mass_scale, p.inertia_scale}) {
-    os << ',' << g17(v);
-  }
-  os << ',' << r.noise_seed << ',' << (r.diverged ? 1 : 0) << ',' << g17(r.diverged_at_s) << ','
-     << (r.success ? 1 : 0);
-  for (double v : {r.rms_position_error_m, r.max_position_error_after_transient_m, r.max_attitude_error_rad,
-                   r.peak_moment_Nm, r.thrust_saturated_s}) {
-    os << ',' << g17(v);
-  }
-  return os.str();
+  v[C::k_h_scale] = p.k_h_scale;
+  v[C::k_hp_scale] = p.k_hp_scale;
+  v[C::k_v_scale] = p.k_v_scale;
+  v[C::k_vp_scale] = p.k_vp_scale;
+  v[C::mass_scale] = p.mass_scale;
+  v[C::inertia_scale] = p.inertia_scale;
+  v[C::noise_seed] = static_cast<double>(r.noise_seed);
+  v[C::diverged] = r.diverged ? 1.0 : 0.0;
+  v[C::diverged_at_s] = r.diverged_at_s;
+  v[C::success] = r.success ? 1.0 : 0.0;
+  v[C::rms_position_error_m] = r.rms_position_error_m;
+  v[C::max_position_error_after_transient_m] = r.max_position_error_after_transient_m;
+  v[C::max_attitude_error_rad] = r.max_attitude_error_rad;
+  v[C::peak_moment_Nm] = r.peak_moment_Nm;
+  v[C::thrust_saturated_s] = r.thrust_saturated_s;
+  const std::string line = io::csv_row(v.cells(), kRunsPrecision);
+  return line.substr(0, line.size() - 1);
 }
 
 std::string header_text(const std::string& campaign_line, Shard shard) {
   return campaign_line + "\n# shard=" + std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n" +
-         kRunsHeader + "\n";
+         runs_header() + "\n";
 }
 
 }  // namespace
@@ -245,46 +297,44 @@ RunsFile parse_runs_file(const std::string& raw_text, const std::string& path) {
   f.shard = parse_shard(line.substr(8), "shard");
   std::getline(in, line);
   ++line_number;
-  if (line != kRunsHeader) fail("header", "unexpected columns (this file is from another version?)", line.substr(0, 60));
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    std::istringstream h(kRunsHeader);
-    for (std::string c; std::getline(h, c, ',');) v.push_back(c);
-    return v;
-  }();
+  if (line != runs_header()) fail("header", "unexpected columns (this file is from another version?)", line.substr(0, 60));
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
     const std::vector<std::string> cells = io::split_csv_line(line);
-    if (static_cast<int>(cells.size()) != kRunsColumns) {
+    if (cells.size() != kRunsColumns) {
       fail("", "expected " + std::to_string(kRunsColumns) + " columns, got " + std::to_string(cells.size()),
            line.substr(0, 60));
     }
-    std::vector<double> v(kRunsColumns);
-    for (int c = 0; c < kRunsColumns; ++c) {
-      if (!io::parse_decimal(cells[c], v[c], false)) fail(names[c], "not a finite decimal number", cells[c]);
+    RunsRow v;
+    for (std::size_t c = 0; c < kRunsColumns; ++c) {
+      if (!io::parse_decimal(cells[c], v.cells()[c], false)) fail(kRunsColumnNames[c], "not a finite decimal number", cells[c]);
     }
+    using C = RunsColumn;
+    const auto cell = [&](C c) { return cells[static_cast<std::size_t>(c)]; };
     MonteCarloRun r;
-    if (!(v[0] >= 0 && v[0] < static_cast<double>(f.total_runs) && std::floor(v[0]) == v[0])) {
-      fail("run", "run index must be an integer in [0, " + std::to_string(f.total_runs) + ")", cells[0]);
+    if (!(v[C::run] >= 0 && v[C::run] < static_cast<double>(f.total_runs) && std::floor(v[C::run]) == v[C::run])) {
+      fail("run", "run index must be an integer in [0, " + std::to_string(f.total_runs) + ")", cell(C::run));
     }
-    if (!(v[16] >= 0 && v[16] < 2147483648.0 && std::floor(v[16]) == v[16])) {
-      fail("noise_seed", "must be an integer in [0, 2^31)", cells[16]);
+    if (!(v[C::noise_seed] >= 0 && v[C::noise_seed] < 2147483648.0 && std::floor(v[C::noise_seed]) == v[C::noise_seed])) {
+      fail("noise_seed", "must be an integer in [0, 2^31)", cell(C::noise_seed));
     }
-    r.index = static_cast<std::size_t>(v[0]);
-    r.position_error_m = Eigen::Vector3d(v[1], v[2], v[3]);
-    r.velocity_error_mps = Eigen::Vector3d(v[4], v[5], v[6]);
-    r.attitude_error_rad = Eigen::Vector3d(v[7], v[8], v[9]);
-    r.plant = {v[10], v[11], v[12], v[13], v[14], v[15]};
-    r.noise_seed = static_cast<unsigned>(v[16]);
-    r.diverged = v[17] != 0.0;
-    r.diverged_at_s = v[18];
-    r.success = v[19] != 0.0;
-    r.rms_position_error_m = v[20];
-    r.max_position_error_after_transient_m = v[21];
-    r.max_attitude_error_rad = v[22];
-    r.peak_moment_Nm = v[23];
-    r.thrust_saturated_s = v[24];
+    r.index = static_cast<std::size_t>(v[C::run]);
+    r.position_error_m = Eigen::Vector3d(v[C::position_error_x_m], v[C::position_error_y_m], v[C::position_error_z_m]);
+    r.velocity_error_mps =
+        Eigen::Vector3d(v[C::velocity_error_x_mps], v[C::velocity_error_y_mps], v[C::velocity_error_z_mps]);
+    r.attitude_error_rad =
+        Eigen::Vector3d(v[C::attitude_error_x_rad], v[C::attitude_error_y_rad], v[C::attitude_error_z_rad]);
+    r.plant = {v[C::k_h_scale], v[C::k_hp_scale], v[C::k_v_scale], v[C::k_vp_scale], v[C::mass_scale], v[C::inertia_scale]};
+    r.noise_seed = static_cast<unsigned>(v[C::noise_seed]);
+    r.diverged = v[C::diverged] != 0.0;
+    r.diverged_at_s = v[C::diverged_at_s];
+    r.success = v[C::success] != 0.0;
+    r.rms_position_error_m = v[C::rms_position_error_m];
+    r.max_position_error_after_transient_m = v[C::max_position_error_after_transient_m];
+    r.max_attitude_error_rad = v[C::max_attitude_error_rad];
+    r.peak_moment_Nm = v[C::peak_moment_Nm];
+    r.thrust_saturated_s = v[C::thrust_saturated_s];
     f.runs.push_back(r);
   }
   return f;

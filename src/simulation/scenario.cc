@@ -297,37 +297,61 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
 
 Scenario load_scenario(const std::string& path) { return parse_scenario(yaml::read_text_file(path), path); }
 
-std::string log_header() {
-  return "t_s,x_m,y_m,z_m,qw,qx,qy,qz,u_B_mps,v_B_mps,w_B_mps,p_radps,q_radps,r_radps,thrust_N,thrust_rate_Nps,"
-         "ref_x_m,ref_y_m,ref_z_m,ref_vx_mps,ref_vy_mps,ref_vz_mps,ref_beta_deg,err_x_m,err_y_m,err_z_m,err_m,"
-         "att_err_deg,qd_w,qd_x,qd_y,qd_z,moment_x_Nm,moment_y_Nm,moment_z_Nm,thrust_ddot_Nps2,lyapunov,"
-         "lyapunov_rate,lookup_feasible,lookup_fallback,lookup_converged,wdot_x_radps2,wdot_y_radps2,wdot_z_radps2,"
-         "wdot_radps2\n";
-}
-
 namespace {
 
+// One row of the log (simulation/log_schema.h holds the columns and their precision).
 void write_row(std::ostream& os, const StepRecord& r, bool measured) {
-  char buffer[2048];
+  using C = LogColumn;
   const auto& s = measured ? r.measured : r.state;
   const Eigen::Quaterniond qd(r.control.lookup.R_d);
   const Eigen::Vector3d e = r.state.p_I_m - r.reference.p_I[0];  // true position error
-  std::snprintf(buffer, sizeof buffer,
-                // State and inputs at full precision: identification replays them (identification/).
-                "%.10g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.15g,%.15g,%.15g,"
-                "%.15g,%.6g,%.6g,%d,%d,%d,%.6g,%.6g,%.6g,%.6g\n",
-                r.t_s, s.p_I_m.x(), s.p_I_m.y(), s.p_I_m.z(), s.q_IB.w(), s.q_IB.x(), s.q_IB.y(), s.q_IB.z(),
-                s.v_B_mps.x(), s.v_B_mps.y(), s.v_B_mps.z(), s.w_B_radps.x(), s.w_B_radps.y(), s.w_B_radps.z(),
-                r.thrust_N, r.thrust_rate_Nps, r.reference.p_I[0].x(), r.reference.p_I[0].y(), r.reference.p_I[0].z(),
-                r.reference.p_I[1].x(), r.reference.p_I[1].y(), r.reference.p_I[1].z(),
-                r.reference.beta_rad[0] / kDegToRad, e.x(), e.y(), e.z(), e.norm(),
-                r.control.attitude_error_rad.norm() / kDegToRad, qd.w(), qd.x(), qd.y(), qd.z(),
-                r.control.moment_B_Nm.x(), r.control.moment_B_Nm.y(), r.control.moment_B_Nm.z(),
-                r.control.thrust_ddot_Nps2, r.control.lyapunov, r.control.lyapunov_rate, r.control.lookup.feasible,
-                r.control.lookup.fallback, r.control.lookup.converged, r.w_dot_B_radps2.x(), r.w_dot_B_radps2.y(),
-                r.w_dot_B_radps2.z(), r.w_dot_B_radps2.norm());
-  os << buffer;
+  LogRow row;
+  row.set(C::t_s, r.t_s);
+  row.set(C::x_m, s.p_I_m.x());
+  row.set(C::y_m, s.p_I_m.y());
+  row.set(C::z_m, s.p_I_m.z());
+  row.set(C::qw, s.q_IB.w());
+  row.set(C::qx, s.q_IB.x());
+  row.set(C::qy, s.q_IB.y());
+  row.set(C::qz, s.q_IB.z());
+  row.set(C::u_B_mps, s.v_B_mps.x());
+  row.set(C::v_B_mps, s.v_B_mps.y());
+  row.set(C::w_B_mps, s.v_B_mps.z());
+  row.set(C::p_radps, s.w_B_radps.x());
+  row.set(C::q_radps, s.w_B_radps.y());
+  row.set(C::r_radps, s.w_B_radps.z());
+  row.set(C::thrust_N, r.thrust_N);
+  row.set(C::thrust_rate_Nps, r.thrust_rate_Nps);
+  row.set(C::ref_x_m, r.reference.p_I[0].x());
+  row.set(C::ref_y_m, r.reference.p_I[0].y());
+  row.set(C::ref_z_m, r.reference.p_I[0].z());
+  row.set(C::ref_vx_mps, r.reference.p_I[1].x());
+  row.set(C::ref_vy_mps, r.reference.p_I[1].y());
+  row.set(C::ref_vz_mps, r.reference.p_I[1].z());
+  row.set(C::ref_beta_deg, r.reference.beta_rad[0] / kDegToRad);
+  row.set(C::err_x_m, e.x());
+  row.set(C::err_y_m, e.y());
+  row.set(C::err_z_m, e.z());
+  row.set(C::err_m, e.norm());
+  row.set(C::att_err_deg, r.control.attitude_error_rad.norm() / kDegToRad);
+  row.set(C::qd_w, qd.w());
+  row.set(C::qd_x, qd.x());
+  row.set(C::qd_y, qd.y());
+  row.set(C::qd_z, qd.z());
+  row.set(C::moment_x_Nm, r.control.moment_B_Nm.x());
+  row.set(C::moment_y_Nm, r.control.moment_B_Nm.y());
+  row.set(C::moment_z_Nm, r.control.moment_B_Nm.z());
+  row.set(C::thrust_ddot_Nps2, r.control.thrust_ddot_Nps2);
+  row.set(C::lyapunov, r.control.lyapunov);
+  row.set(C::lyapunov_rate, r.control.lyapunov_rate);
+  row.set(C::lookup_feasible, r.control.lookup.feasible);
+  row.set(C::lookup_fallback, r.control.lookup.fallback);
+  row.set(C::lookup_converged, r.control.lookup.converged);
+  row.set(C::wdot_x_radps2, r.w_dot_B_radps2.x());
+  row.set(C::wdot_y_radps2, r.w_dot_B_radps2.y());
+  row.set(C::wdot_z_radps2, r.w_dot_B_radps2.z());
+  row.set(C::wdot_radps2, r.w_dot_B_radps2.norm());
+  os << row.csv();
 }
 
 }  // namespace

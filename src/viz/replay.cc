@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "aerobat/error.h"
-#include "aerobat/identification/flight_log.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/data_dir.h"
 #include "aerobat/io/yaml_reader.h"
+#include "aerobat/simulation/log_reader.h"
 
 namespace aerobat::viz {
 
@@ -21,9 +21,12 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-// The columns the replay needs beyond the flight-log reader's (which reads and checks the state).
-const char* const kReplayColumns[] = {"ref_x_m", "ref_y_m", "ref_z_m", "ref_beta_deg", "qd_w", "qd_x", "qd_y",
-                                      "qd_z",    "err_m",   "att_err_deg", "wdot_radps2"};
+using simulation::LogColumn;
+
+// The columns the replay needs beyond the flight log's (which the log reader reads and checks).
+const LogColumn kReplayColumns[] = {LogColumn::ref_x_m, LogColumn::ref_y_m, LogColumn::ref_z_m, LogColumn::ref_beta_deg,
+                                    LogColumn::qd_w,    LogColumn::qd_x,    LogColumn::qd_y,    LogColumn::qd_z,
+                                    LogColumn::err_m,   LogColumn::att_err_deg, LogColumn::wdot_radps2};
 
 // ---- JSON text ---------------------------------------------------------------------------------------
 
@@ -215,13 +218,16 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   const std::string css = read_viewer_file(dir + "/replay.css", "</style");
   const std::string app_js = read_viewer_file(dir + "/replay.js", "</script");
 
-  // One pass over the log: the flight-log reader's state columns and checks, plus the replay's columns.
-  identification::LogReadOptions read;
+  // One pass over the log: the flight log's state columns and checks, plus the replay's columns.
+  simulation::LogReadOptions read;
   read.extra_columns.assign(std::begin(kReplayColumns), std::end(kReplayColumns));
   read.extra_columns_reason =
       "the replay needs the reference, desired attitude and error columns of `aerobat simulate`'s log "
       "(docs/scenario-format.md)";
-  const identification::FlightLog log = identification::load_flight_log(log_path, read);
+  const simulation::LogData log = simulation::load_log(log_path, read);
+  const std::vector<double>& t_s = log.column(LogColumn::t_s);
+  std::vector<dynamics::RigidBodyState> state;
+  for (std::size_t i = 0; i < log.size(); ++i) state.push_back(log.state(i));
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
     throw InputError(log_path, 1, "planform_fingerprint",
                      "the log was recorded for '" + log.aircraft + "', not for the planform '" + planform.name + "' (" +
@@ -236,7 +242,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   // Thinning: every stride-th row, the last always kept.
   const std::size_t n = log.size();
   std::vector<double> dt_s;
-  for (std::size_t i = 1; i < n; ++i) dt_s.push_back(log.t_s[i] - log.t_s[i - 1]);
+  for (std::size_t i = 1; i < n; ++i) dt_s.push_back(t_s[i] - t_s[i - 1]);
   std::nth_element(dt_s.begin(), dt_s.begin() + static_cast<long>(dt_s.size() / 2), dt_s.end());
   const double median_dt_s = dt_s[dt_s.size() / 2];
   ReplayFrames frames;
@@ -249,7 +255,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   if (frames.row.back() != n - 1) frames.row.push_back(n - 1);
 
   const double mass_kg = planform.mass->mass_kg;
-  const auto v_I_mps = [&](std::size_t i) { return Eigen::Vector3d(log.state[i].q_IB * log.state[i].v_B_mps); };
+  const auto v_I_mps = [&](std::size_t i) { return Eigen::Vector3d(state[i].q_IB * state[i].v_B_mps); };
 
   std::string data = "{\"meta\":{";
   data += "\"title\":" + json_string(o.title) + ",\"aircraft\":" + json_string(planform.name) +
@@ -269,9 +275,9 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
         qd_a(qd, "%.7f"), beta_a(beta, "%.5f"), err_a(err, "%.4g"), att_a(att, "%.4g"), wdot_a(wdot, "%.4g"),
         thrust_a(thrust, "%.4g");
     for (const std::size_t i : frames.row) {
-      const auto& s = log.state[i];
-      const auto x = [&](std::size_t column) { return log.extra[column][i]; };  // kReplayColumns order
-      t_a.add(log.t_s[i]);
+      const auto& s = state[i];
+      const auto x = [&](LogColumn column) { return log.at(column, i); };
+      t_a.add(t_s[i]);
       p_a.add(s.p_I_m);
       q_a.add(s.q_IB.w());
       q_a.add(s.q_IB.x());
@@ -279,18 +285,19 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
       q_a.add(s.q_IB.z());
       v_a.add(v_I_mps(i));
       const std::size_t lo = i >= frames.stride ? i - frames.stride : 0, hi = std::min(n - 1, i + frames.stride);
-      a_a.add(Eigen::Vector3d((v_I_mps(hi) - v_I_mps(lo)) / (log.t_s[hi] - log.t_s[lo])));
-      ref_a.add(Eigen::Vector3d(x(0), x(1), x(2)));
-      beta_a.add(x(3) * kDegToRad);
-      const Eigen::Quaterniond qd_IB = Eigen::Quaterniond(x(4), x(5), x(6), x(7)).normalized();
+      a_a.add(Eigen::Vector3d((v_I_mps(hi) - v_I_mps(lo)) / (t_s[hi] - t_s[lo])));
+      ref_a.add(Eigen::Vector3d(x(LogColumn::ref_x_m), x(LogColumn::ref_y_m), x(LogColumn::ref_z_m)));
+      beta_a.add(x(LogColumn::ref_beta_deg) * kDegToRad);
+      const Eigen::Quaterniond qd_IB =
+          Eigen::Quaterniond(x(LogColumn::qd_w), x(LogColumn::qd_x), x(LogColumn::qd_y), x(LogColumn::qd_z)).normalized();
       qd_a.add(qd_IB.w());
       qd_a.add(qd_IB.x());
       qd_a.add(qd_IB.y());
       qd_a.add(qd_IB.z());
-      err_a.add(x(8));
-      att_a.add(x(9));
-      wdot_a.add(x(10));
-      thrust_a.add(log.thrust_N[i]);
+      err_a.add(x(LogColumn::err_m));
+      att_a.add(x(LogColumn::att_err_deg));
+      wdot_a.add(x(LogColumn::wdot_radps2));
+      thrust_a.add(x(LogColumn::thrust_N));
     }
   }
   data += ",\"frames\":{\"t_s\":" + t + ",\"p_I_m\":" + p + ",\"q_IB\":" + q + ",\"v_I_mps\":" + v +
@@ -304,7 +311,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
     JsonArray st_a(st, "%.6f"), e_lo_a(e_lo, "%.4g"), e_hi_a(e_hi, "%.4g"), w_lo_a(w_lo, "%.4g"), w_hi_a(w_hi, "%.4g");
     for (std::size_t b = 0; b < bins; ++b) {
       const std::size_t begin = b * n / bins, end = std::max(begin + 1, (b + 1) * n / bins);
-      const std::vector<double>& err_m = log.extra[8], &wdot_radps2 = log.extra[10];  // kReplayColumns order
+      const std::vector<double>& err_m = log.column(LogColumn::err_m), &wdot_radps2 = log.column(LogColumn::wdot_radps2);
       double e_min = err_m[begin], e_max = e_min, w_min = wdot_radps2[begin], w_max = w_min;
       for (std::size_t i = begin; i < end; ++i) {
         e_min = std::min(e_min, err_m[i]);
@@ -312,7 +319,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
         w_min = std::min(w_min, wdot_radps2[i]);
         w_max = std::max(w_max, wdot_radps2[i]);
       }
-      st_a.add(log.t_s[begin]);
+      st_a.add(t_s[begin]);
       e_lo_a.add(e_min);
       e_hi_a.add(e_max);
       w_lo_a.add(w_min);

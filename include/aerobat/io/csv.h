@@ -1,5 +1,6 @@
-// CSV reading shared by the readers: the line splitter (flight logs, runs files, everything below) and a
-// small table with named columns (the comparison's metrics and logs, read back by the report).
+// CSV shared by the readers and writers: the line splitter (flight logs, runs files, everything below), a
+// small table with named columns (the comparison's metrics and logs, read back by the report), and the
+// writers' row and header lines.
 #pragma once
 
 #include <string>
@@ -42,5 +43,14 @@ class CsvFile {
   std::vector<std::vector<std::string>> rows_;
   std::vector<int> lines_;
 };
+
+/// One CSV line of numbers with its line end: each value printed with %.<precision>g, comma-separated
+/// (precision 15 is what every writer uses unless its format says otherwise).
+std::string csv_row(const std::vector<double>& values, int precision = 15);
+/// The same with a precision per cell. @throws InternalError unless precision.size() == values.size().
+std::string csv_row(const std::vector<double>& values, const std::vector<int>& precision);
+
+/// A CSV header line with its line end: the names comma-separated, as they are (names need no quotes).
+std::string csv_header(const std::vector<std::string>& names);
 
 }  // namespace aerobat::io

@@ -15,6 +15,7 @@
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/simulation/closed_loop.h"
+#include "aerobat/simulation/log_schema.h"
 #include "aerobat/simulation/outcome.h"
 
 namespace aerobat::simulation {
@@ -144,8 +145,5 @@ RunSummary run_scenario(const Scenario& scenario, std::ostream* log);
 /// Thread-safe: runs share only `models`, read-only.
 RunSummary run_scenario(const Scenario& scenario, const ScenarioModels& models, const PlantPerturbation& perturbation,
                         std::ostream* log);
-
-/// The CSV header of the log.
-std::string log_header();
 
 }  // namespace aerobat::simulation
