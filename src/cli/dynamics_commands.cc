@@ -10,6 +10,7 @@
 #include "aerobat/dynamics/trim.h"
 #include "aerobat/error.h"
 #include "aerobat/io/coefficients.h"
+#include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "commands.h"
 
@@ -163,12 +164,13 @@ int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
       {"fs", finite_section(m, true, true)},
       {"fs_no_omega", finite_section(m, false, true)},
       {"fs_no_wake", finite_section(m, true, false)}};
-  std::ostringstream csv;
-  csv << "alpha_deg,beta_deg,p_radps,q_radps,r_radps,thrust_N,wake_mps";
+  constexpr int kForcesPrecision = 10;  // significant digits of every cell
+  std::vector<std::string> columns = {"alpha_deg", "beta_deg", "p_radps", "q_radps", "r_radps", "thrust_N", "wake_mps"};
   for (const auto& [name, aero] : models) {
-    for (const char* c : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) csv << ',' << name << '_' << c;
+    for (const char* c : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) columns.push_back(std::string(name) + '_' + c);
   }
-  csv << ",dF_fs_minus_simple_N,dM_fs_minus_simple_Nm\n";
+  columns.insert(columns.end(), {"dF_fs_minus_simple_N", "dM_fs_minus_simple_Nm"});
+  std::string csv = io::csv_header(columns);
   long rows = 0;
   for (double alpha_deg : alphas) {
     for (double beta_deg : betas) {
@@ -179,24 +181,24 @@ int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
         const Eigen::Vector3d w(p, q, r);
         for (double T : thrusts) {
           const double wake = propeller.wake_velocity_mps(T, v.x());
-          csv << number(alpha_deg) << ',' << number(beta_deg) << ',' << number(p) << ',' << number(q) << ','
-              << number(r) << ',' << number(T) << ',' << number(wake);
+          std::vector<double> row = {alpha_deg, beta_deg, p, q, r, T, wake};
           dynamics::Wrench simple, fs;
           for (const auto& [name, aero] : models) {
             const dynamics::Wrench wr = aero->wrench(v, w, wake);
             if (std::string(name) == "simple") simple = wr;
             if (std::string(name) == "fs") fs = wr;
-            for (int k = 0; k < 3; ++k) csv << ',' << number(wr.force_B_N[k]);
-            for (int k = 0; k < 3; ++k) csv << ',' << number(wr.moment_B_Nm[k]);
+            for (int k = 0; k < 3; ++k) row.push_back(wr.force_B_N[k]);
+            for (int k = 0; k < 3; ++k) row.push_back(wr.moment_B_Nm[k]);
           }
-          csv << ',' << number((fs.force_B_N - simple.force_B_N).norm()) << ','
-              << number((fs.moment_B_Nm - simple.moment_B_Nm).norm()) << '\n';
+          row.push_back((fs.force_B_N - simple.force_B_N).norm());
+          row.push_back((fs.moment_B_Nm - simple.moment_B_Nm).norm());
+          csv += io::csv_row(row, kForcesPrecision);
           ++rows;
         }
       }
     }
   }
-  emit(csv.str(), a.output, out);
+  emit(csv, a.output, out);
   std::ostream& summary = a.output.empty() ? err : out;
   summary << m.planform.name << ": " << rows << " flow states at " << number(a.speed_mps)
           << " m/s, coefficients " << m.source << ", " << to_string(m.slipstream) << " slipstream\n";

@@ -68,8 +68,17 @@ bool parse_decimal(const std::string& text, double& value, bool allow_non_finite
   return true;
 }
 
-CsvFile::CsvFile(std::string path) : path_(std::move(path)) {
-  std::istringstream in(yaml::read_text_file(path_));
+CsvFile::CsvFile(std::string path) : path_(std::move(path)) { read(yaml::read_text_file(path_)); }
+
+CsvFile CsvFile::parse(const std::string& text, std::string source) {
+  CsvFile csv;
+  csv.path_ = std::move(source);
+  csv.read(text);
+  return csv;
+}
+
+void CsvFile::read(const std::string& text) {
+  std::istringstream in(text);
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -83,19 +92,20 @@ CsvFile::CsvFile(std::string path) : path_(std::move(path)) {
     }
     rows_.push_back(split_csv_line(line));
     lines_.push_back(number);
-    if (rows_.back().size() != columns_.size()) {
-      throw InputError(path_, number, "",
-                       "expected " + std::to_string(columns_.size()) + " cells, got " +
-                           std::to_string(rows_.back().size()),
+    const std::size_t cells = rows_.back().size();
+    if (cells != columns_.size()) {
+      // A short row names the first column it lacks; a long one has no column to name.
+      throw InputError(path_, number, cells < columns_.size() ? columns_[cells] : "",
+                       "expected " + std::to_string(columns_.size()) + " cells, got " + std::to_string(cells),
                        line.substr(0, 60));
     }
   }
   if (columns_.empty()) throw InputError(path_, 0, "", "empty file: no header line");
 }
 
-std::size_t CsvFile::column(const std::string& name) const {
+std::size_t CsvFile::column(const std::string& name, const std::string& problem) const {
   const auto it = std::find(columns_.begin(), columns_.end(), name);
-  if (it == columns_.end()) throw InputError(path_, header_line_, name, "missing column");
+  if (it == columns_.end()) throw InputError(path_, header_line_, name, problem);
   return static_cast<std::size_t>(it - columns_.begin());
 }
 
@@ -103,6 +113,12 @@ double CsvFile::number(std::size_t row, std::size_t col) const {
   const std::string& cell = rows_[row][col];
   double v = 0.0;
   if (!parse_decimal(cell, v)) throw InputError(path_, lines_[row], columns_[col], "not a number", cell);
+  return v;
+}
+
+double CsvFile::finite(std::size_t row, std::size_t col) const {
+  const double v = number(row, col);
+  if (!std::isfinite(v)) throw InputError(path_, lines_[row], columns_[col], "not a finite number", rows_[row][col]);
   return v;
 }
 

@@ -2,10 +2,8 @@
 #include "aerobat/report/aero_sections.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -14,6 +12,7 @@
 #include "aerobat/aero/elliptic.h"
 #include "aerobat/error.h"
 #include "aerobat/io/coefficients.h"
+#include "aerobat/io/csv.h"
 
 namespace aerobat::report {
 
@@ -541,48 +540,24 @@ void add_coefficients_section(const geometry::Planform& planform, const Planform
 
 namespace {
 
+// The CSV of `aerobat forces`, read with the one CSV reader (io/csv.h): its columns and its rows as numbers.
 struct ForcesTable {
-  std::vector<std::string> columns;
+  io::CsvFile csv;
   std::vector<std::vector<double>> rows;
-  std::size_t index(const std::string& file, const std::string& name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw InputError(file, 1, name, "missing column (is this the CSV of `aerobat forces`?)");
-    return static_cast<std::size_t>(it - columns.begin());
+  std::size_t index(const std::string& name) const {
+    return csv.column(name, "missing column (is this the CSV of `aerobat forces`?)");
   }
 };
 
 ForcesTable read_forces_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot read file");
-  ForcesTable table;
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path, 1, "", "empty file");
-  std::stringstream header(line);
-  std::string field;
-  while (std::getline(header, field, ',')) table.columns.push_back(field);
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty()) continue;
+  ForcesTable table{io::CsvFile(path), {}};
+  const io::CsvFile& csv = table.csv;
+  if (csv.size() == 0) throw InputError(path, 2, "", "no data rows");
+  for (std::size_t r = 0; r < csv.size(); ++r) {
     std::vector<double> row;
-    std::stringstream fields(line);
-    while (std::getline(fields, field, ',')) {
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(field.c_str(), &end);
-      if (field.empty() || *end != '\0' || errno == ERANGE) {
-        const std::size_t c = row.size();
-        throw InputError(path, line_number, c < table.columns.size() ? table.columns[c] : "", "not a number", field);
-      }
-      row.push_back(v);
-    }
-    if (row.size() != table.columns.size()) {
-      throw InputError(path, line_number, "", "expected " + std::to_string(table.columns.size()) + " fields",
-                       std::to_string(row.size()));
-    }
+    for (std::size_t c = 0; c < csv.columns().size(); ++c) row.push_back(csv.number(r, c));
     table.rows.push_back(std::move(row));
   }
-  if (table.rows.empty()) throw InputError(path, 2, "", "no data rows");
   return table;
 }
 
@@ -592,13 +567,13 @@ void add_fidelity_map_section(const std::string& forces_csv, const std::string& 
   const ForcesTable t = read_forces_csv(forces_csv);
   const char* const kVariants[] = {"fs", "fs_no_omega", "fs_no_wake"};
   const char* const kAxes[] = {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"};
-  const std::size_t i_alpha = t.index(forces_csv, "alpha_deg"), i_beta = t.index(forces_csv, "beta_deg"),
-                    i_p = t.index(forces_csv, "p_radps"), i_q = t.index(forces_csv, "q_radps"),
-                    i_r = t.index(forces_csv, "r_radps"), i_T = t.index(forces_csv, "thrust_N");
+  const std::size_t i_alpha = t.index("alpha_deg"), i_beta = t.index("beta_deg"),
+                    i_p = t.index("p_radps"), i_q = t.index("q_radps"),
+                    i_r = t.index("r_radps"), i_T = t.index("thrust_N");
   std::size_t simple[6], variant[3][6];
   for (int k = 0; k < 6; ++k) {
-    simple[k] = t.index(forces_csv, std::string("simple_") + kAxes[k]);
-    for (int v = 0; v < 3; ++v) variant[v][k] = t.index(forces_csv, std::string(kVariants[v]) + "_" + kAxes[k]);
+    simple[k] = t.index(std::string("simple_") + kAxes[k]);
+    for (int v = 0; v < 3; ++v) variant[v][k] = t.index(std::string(kVariants[v]) + "_" + kAxes[k]);
   }
   const auto norm3 = [](double a, double b, double c) { return std::sqrt(a * a + b * b + c * c); };
 

@@ -21,22 +21,35 @@ std::vector<std::string> split_csv_line(const std::string& line);
 bool parse_decimal(const std::string& text, double& value, bool allow_non_finite = true);
 
 /// A whole CSV file: lines starting with '#' and empty lines skipped, the first other line the header,
-/// every row checked to have the header's cell count.
+/// every row checked to have the header's cell count. The one CSV reader of the report and the campaigns:
+/// every error names the file, the line, the column and the offending text.
 class CsvFile {
  public:
+  /// Reads the file `path`.
   /// @throws InputError naming the file (and line) if it cannot be read, has no header, or a row has
-  ///         the wrong number of cells.
+  ///         the wrong number of cells (a short row names its first missing column).
   explicit CsvFile(std::string path);
+  /// Reads `text` as if it were the file `source` (for messages).
+  static CsvFile parse(const std::string& text, std::string source);
   std::size_t size() const { return rows_.size(); }
-  /// The index of a column. @throws InputError naming the file, the header's line and the column.
-  std::size_t column(const std::string& name) const;
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// The index of a column. @throws InputError naming the file, the header's line and the column, with
+  ///         `problem` as the message ("missing column" unless the caller says more).
+  std::size_t column(const std::string& name, const std::string& problem = "missing column") const;
   const std::string& text(std::size_t row, std::size_t column) const { return rows_[row][column]; }
+  /// The file's line of a row (1-based).
+  int line(std::size_t row) const { return lines_[row]; }
   /// A cell as a number (nan and inf accepted, as the writers print them).
   /// @throws InputError naming the file, line, column and cell if it is not a number.
   double number(std::size_t row, std::size_t column) const;
+  /// A cell as a finite number. @throws InputError naming the file, line, column and cell if it is not
+  ///         a number, or is nan or inf.
+  double finite(std::size_t row, std::size_t column) const;
   const std::string& path() const { return path_; }
 
  private:
+  CsvFile() = default;
+  void read(const std::string& text);
   std::string path_;
   int header_line_ = 0;
   std::vector<std::string> columns_;
