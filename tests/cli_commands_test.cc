@@ -17,7 +17,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/dynamics/trim.h"
 #include "aerobat/identification/identify.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/simulation/scenario.h"
 #include "test_support.h"
 
@@ -234,7 +234,7 @@ TEST_F(CliCommand, IdentifyPrintsAndWritesTheTrueConstantsOfASimulatedLog) {
   // (identification_test.cc), so the print is the only error.
   for (const auto& [name, value] : constants) EXPECT_NEAR(printed_final(r.out, name), value, 1e-7 * value) << name;
   // The file holds the same constants at full precision: the truth to the method's 1e-9.
-  const aero::AerodynamicConstants file = io::load_coefficients(path("id.yaml"));
+  const aero::AerodynamicConstants file = aero::load_coefficients(path("id.yaml"));
   EXPECT_NEAR(file.simple.k_h_kg_m, truth.k_h_kg_m, 1e-9 * truth.k_h_kg_m);
   EXPECT_NEAR(file.simple.k_hp_kg_m, truth.k_hp_kg_m, 1e-9 * truth.k_hp_kg_m);
   EXPECT_NEAR(file.simple.k_v_kg_m, truth.k_v_kg_m, 1e-9 * truth.k_v_kg_m);

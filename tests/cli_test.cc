@@ -10,7 +10,7 @@
 #include "aerobat/cli/app.h"
 #include "aerobat/cli/options.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "test_support.h"
 
 namespace aerobat::cli {
@@ -115,8 +115,8 @@ TEST_F(CliTest, FitWritesACoefficientsFileWithTheSimpleModelConstants) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("k_h = "), std::string::npos);
   const geometry::Planform nexus = geometry::load_planform(source_path("planforms/nexus.yaml"));
-  const aero::AerodynamicConstants read = io::load_coefficients(path("c.yaml"));
-  EXPECT_NO_THROW(io::check_coefficients_match(read, nexus, path("c.yaml")));
+  const aero::AerodynamicConstants read = aero::load_coefficients(path("c.yaml"));
+  EXPECT_NO_THROW(aero::check_coefficients_match(read, nexus, path("c.yaml")));
   const aero::AerodynamicConstants library = aero::compute_constants(nexus);
   EXPECT_NEAR(read.simple.k_h_kg_m, library.simple.k_h_kg_m, kWritten * library.simple.k_h_kg_m);
   EXPECT_NEAR(read.simple.k_hp_kg_m, library.simple.k_hp_kg_m, kWritten * library.simple.k_hp_kg_m);

@@ -4,12 +4,13 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "test_support.h"
 
-namespace aerobat::io {
+namespace aerobat::aero {
 namespace {
 
 // A small valid file written by hand, one entry per line so that every line number below is known.
@@ -145,5 +146,77 @@ TEST(CoefficientsReader, RefusesANotANumberOrInfiniteWakeFraction) {
   expect_refused(with("wake_fraction: 0.5", "wake_fraction: -0.1"), {9, "strips[1].wake_fraction", "must be >= 0", "-0.1"});
 }
 
+// The writer is the reader's exact inverse (aero/coefficients_file.h).
+
+/// The Nexus's file as `aerobat fit` writes it (its defaults: newton, 0:90:1 deg).
+std::string nexus_file_text() {
+  FitProvenance provenance;
+  provenance.solver = "newton";
+  provenance.status = "converged";
+  provenance.stations = testing::nexus().solver.stations;
+  provenance.section_law = geometry::to_string(testing::nexus().solver.section_law);
+  provenance.lifting_line = geometry::to_string(testing::nexus().solver.lifting_line);
+  provenance.alpha_stop_deg = 90;
+  provenance.alpha_step_deg = 1;
+  static const std::vector<PlateCoefficients> plates = fit_planform(testing::nexus());
+  return write_coefficients(fitted_coefficients(testing::nexus(), plates, provenance));
+}
+
+TEST(CoefficientsFile, WritingWhatWasReadGivesTheFileBackByteForByte) {
+  const std::string text = nexus_file_text();
+  EXPECT_EQ(write_coefficients(parse_coefficients_file(text, "nexus.yaml")), text);
+}
+
+TEST(CoefficientsFile, ReadingWhatWasWrittenGivesTheSameContents) {
+  // Numbers of at most kCoefficientsDigits digits survive exactly: those of a file read back.
+  const CoefficientsFile c = parse_coefficients_file(nexus_file_text(), "nexus.yaml");
+  ASSERT_EQ(c.plates.size(), 2u);
+  EXPECT_GT(c.plates[0].strips.size(), 10u);
+  EXPECT_GT(c.plates[1].fit.angles, 0);
+  EXPECT_EQ(c.provenance.alpha_stop_deg, 90.0);
+  EXPECT_TRUE(parse_coefficients_file(write_coefficients(c), "again.yaml") == c);
+  // And each field is compared: a change anywhere is seen.
+  CoefficientsFile changed = c;
+  double& wake = changed.plates[1].strips.back().wake_fraction;
+  wake = wake > 0.5 ? wake - 1e-3 : wake + 1e-3;
+  EXPECT_FALSE(parse_coefficients_file(write_coefficients(changed), "changed.yaml") == c);
+  changed = c;
+  changed.plates[0].fit.k_standard_error *= 2;
+  EXPECT_FALSE(parse_coefficients_file(write_coefficients(changed), "changed.yaml") == c);
+  changed = c;
+  changed.provenance.status = "3 angles did not converge";
+  EXPECT_FALSE(parse_coefficients_file(write_coefficients(changed), "changed.yaml") == c);
+}
+
+TEST(CoefficientsFile, EmptyProvenanceFieldsRoundTripToo) {
+  // A caller that leaves the provenance unset (tests, tools) still gets a file that reads back as written.
+  CoefficientsFile c = parse_coefficients_file(kValid, "c.yaml");
+  c.provenance = FitProvenance{};
+  const std::string text = write_coefficients(c);
+  EXPECT_TRUE(parse_coefficients_file(text, "empty.yaml") == c);
+  EXPECT_EQ(write_coefficients(parse_coefficients_file(text, "empty.yaml")), text);
+}
+
+TEST(CoefficientsFile, TheModelsConstantsAreTheFilesSimpleModelAndStrips) {
+  const CoefficientsFile c = parse_coefficients_file(nexus_file_text(), "nexus.yaml");
+  const AerodynamicConstants k = parse_coefficients(nexus_file_text(), "nexus.yaml");
+  EXPECT_EQ(k.aircraft, testing::nexus().name);
+  EXPECT_EQ(k.planform_fingerprint, testing::nexus().fingerprint());
+  EXPECT_EQ(k.simple.k_hp_kg_m, c.simple.k_hp_kg_m);
+  EXPECT_EQ(k.simple.k_h_kg_m, c.plates[0].K_out_wake_kg_m) << "a fit's simple model is the plates' wake split";
+  ASSERT_EQ(k.strips.size(), c.plates[0].strips.size() + c.plates[1].strips.size());
+  EXPECT_EQ(k.strips.back().k_cl, 0.5 * k.strips.back().k_F);
+  EXPECT_EQ(k.strips.back().plate, geometry::PlateKind::kVertical);
+}
+
+TEST(CoefficientsFile, AHandWrittenFileWithoutStatisticsReadsThemAsZero) {
+  const CoefficientsFile c = parse_coefficients_file(kValid, "c.yaml");
+  ASSERT_EQ(c.plates.size(), 1u);
+  EXPECT_EQ(c.plates[0].fit.angles, 0);
+  EXPECT_EQ(c.plates[0].K_total_kg_m, 0.0);
+  EXPECT_EQ(c.planform_file, "w.yaml");
+  EXPECT_EQ(c.provenance.solver, "");
+}
+
 }  // namespace
-}  // namespace aerobat::io
+}  // namespace aerobat::aero

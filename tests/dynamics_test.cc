@@ -8,7 +8,7 @@
 #include "aerobat/dynamics/integrator.h"
 #include "aerobat/dynamics/trim.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "test_support.h"
 
 namespace aerobat::dynamics {
@@ -287,13 +287,13 @@ TEST(CoefficientsFile, RoundTripsTheConstantsTheModelsUse) {
   const aero::AerodynamicConstants& c = nexus_constants();
   const std::vector<aero::PlateCoefficients> plates = aero::fit_planform(nexus());  // the constants' source fit
   const std::string text = [&] {
-    io::FitProvenance provenance;
+    aero::FitProvenance provenance;
     provenance.solver = "newton";
     provenance.stations = 80;
     provenance.section_law = "flat_plate";
-    return io::coefficients_yaml(nexus(), plates, provenance);
+    return aero::write_coefficients(aero::fitted_coefficients(nexus(), plates, provenance));
   }();
-  const aero::AerodynamicConstants read = io::parse_coefficients(text, "round-trip");
+  const aero::AerodynamicConstants read = aero::parse_coefficients(text, "round-trip");
   EXPECT_EQ(read.planform_fingerprint, nexus().fingerprint());
   EXPECT_NEAR(read.simple.k_h_kg_m, c.simple.k_h_kg_m, kTolerance);
   EXPECT_NEAR(read.simple.k_vp_kg_m, c.simple.k_vp_kg_m, kTolerance);
@@ -302,13 +302,13 @@ TEST(CoefficientsFile, RoundTripsTheConstantsTheModelsUse) {
     EXPECT_NEAR(read.strips[i].k_F, c.strips[i].k_F, kTolerance);
     EXPECT_EQ(read.strips[i].plate, c.strips[i].plate);
   }
-  EXPECT_NO_THROW(io::check_coefficients_match(read, nexus(), "round-trip"));
+  EXPECT_NO_THROW(aero::check_coefficients_match(read, nexus(), "round-trip"));
 }
 
 TEST(CoefficientsFile, FromAnotherPlanformIsRejectedNamingBothAircraft) {
   const geometry::Planform wing = testing::shipped_planform("rectangular_ar6");
   try {
-    io::check_coefficients_match(nexus_constants(), wing, "nexus_coefficients.yaml");
+    aero::check_coefficients_match(nexus_constants(), wing, "nexus_coefficients.yaml");
     FAIL() << "mismatch accepted";
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -329,9 +329,9 @@ TEST(CoefficientsFile, MalformedValuesAreRejectedWithTheirLine) {
     text.replace(text.find("WAKE"), 4, wake);
     return text;
   };
-  EXPECT_NO_THROW(io::parse_coefficients(with_wake("0.5"), "c.yaml"));
+  EXPECT_NO_THROW(aero::parse_coefficients(with_wake("0.5"), "c.yaml"));
   try {
-    io::parse_coefficients(with_wake("1.5"), "c.yaml");
+    aero::parse_coefficients(with_wake("1.5"), "c.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("c.yaml:8"), std::string::npos) << e.what();
@@ -339,8 +339,8 @@ TEST(CoefficientsFile, MalformedValuesAreRejectedWithTheirLine) {
   }
   std::string negative = with_wake("0");
   negative.replace(negative.find("k_h_kg_m: 0.5"), 13, "k_h_kg_m: -0.5");
-  EXPECT_THROW(io::parse_coefficients(negative, "c.yaml"), InputError);
-  EXPECT_THROW(io::load_coefficients("/nonexistent/coefficients.yaml"), InputError);
+  EXPECT_THROW(aero::parse_coefficients(negative, "c.yaml"), InputError);
+  EXPECT_THROW(aero::load_coefficients("/nonexistent/coefficients.yaml"), InputError);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@
 #include "aerobat/aero/fit.h"
 #include "aerobat/cli/app.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
 #include "aerobat/report/report_writer.h"
 #include "aerobat/simulation/scenario.h"
@@ -162,14 +162,14 @@ TEST_F(Robustness, SimulationsWithoutASingleStepAreRefusedAtParseTime) {
 
 std::string small_coefficients() {
   const geometry::Planform p = testing::shipped_planform("rectangular_ar4");
-  io::FitProvenance provenance;
+  aero::FitProvenance provenance;
   provenance.solver = "newton";
-  return io::coefficients_yaml(p, aero::fit_planform(p), provenance);
+  return aero::write_coefficients(aero::fitted_coefficients(p, aero::fit_planform(p), provenance));
 }
 
 TEST(Plausibility, CoefficientsFarOutsideAnyAircraftAreRefusedNamingTheField) {
   const std::string good = small_coefficients();
-  EXPECT_NO_THROW(io::parse_coefficients(good, "c.yaml"));
+  EXPECT_NO_THROW(aero::parse_coefficients(good, "c.yaml"));
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"k_F: ", "k_F: 1e308"}, {"k_h_kg_m: ", "k_h_kg_m: 1e300"}, {"chord_m: ", "chord_m: 1e6"},
            {"air_density_kg_m3: ", "air_density_kg_m3: 1e5"}}) {
@@ -180,7 +180,7 @@ TEST(Plausibility, CoefficientsFarOutsideAnyAircraftAreRefusedNamingTheField) {
     ASSERT_NE(at, std::string::npos) << key;
     text.replace(at, text.find_first_of(",}\n", at) - at, value);
     try {
-      io::parse_coefficients(text, "c.yaml");
+      aero::parse_coefficients(text, "c.yaml");
       ADD_FAILURE() << value << " accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("implausible"), std::string::npos) << e.what();
@@ -194,7 +194,7 @@ TEST(Plausibility, ADuplicatedStripLineIsRefused) {
   const std::size_t end = text.find('\n', begin) + 1;
   text.insert(end, text.substr(begin, end - begin));
   try {
-    io::parse_coefficients(text, "c.yaml");
+    aero::parse_coefficients(text, "c.yaml");
     FAIL() << "duplicated strip accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("duplicate strip"), std::string::npos) << e.what();

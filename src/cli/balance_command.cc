@@ -7,7 +7,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/dynamics/balance.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
 #include "aerobat/report/balance_section.h"
 #include "commands.h"
@@ -122,8 +122,8 @@ int run_balance(const BalanceArgs& a, std::ostream& out, std::ostream& err) {
     constants = aero::compute_constants(planform);
     source = "fitted in memory";
   } else {
-    constants = io::load_coefficients(a.coefficients);
-    io::check_coefficients_match(constants, planform, a.coefficients);
+    constants = aero::load_coefficients(a.coefficients);
+    aero::check_coefficients_match(constants, planform, a.coefficients);
     source = a.coefficients;
   }
   const dynamics::BalanceReport balance = dynamics::compute_balance(planform, constants, a.speed_mps);

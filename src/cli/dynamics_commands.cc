@@ -9,7 +9,7 @@
 #include "aerobat/dynamics/balance.h"
 #include "aerobat/dynamics/trim.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "commands.h"
@@ -58,8 +58,8 @@ Models load_models(const ModelArgs& a) {
     m.source = "fitted in memory (newton, " + std::string(geometry::to_string(m.planform.solver.lifting_line)) +
                " lifting line, " + std::to_string(m.planform.solver.stations) + " stations, 0:90:1 deg)";
   } else {
-    m.constants = io::load_coefficients(a.coefficients);
-    io::check_coefficients_match(m.constants, m.planform, a.coefficients);
+    m.constants = aero::load_coefficients(a.coefficients);
+    aero::check_coefficients_match(m.constants, m.planform, a.coefficients);
     m.source = a.coefficients;
   }
   dynamics::resolve_mass_study(m.planform, m.constants);  // a study moves the CG (balance.h)

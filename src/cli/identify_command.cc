@@ -8,7 +8,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/error.h"
 #include "aerobat/identification/identify.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
 #include "commands.h"
 
@@ -108,7 +108,7 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   // The coefficients file: the planform's lifting-line strips, with the identified simple model.
   const std::vector<aero::PlateCoefficients> plates = aero::fit_planform(planform);
   aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value, r.parameters[3].value};
-  io::FitProvenance provenance;
+  aero::FitProvenance provenance;
   provenance.solver = std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
                       (o.output_error ? " (output error" : " (equation error") + ", " + o.loss + " loss); strips from newton";
   provenance.status = "converged: " + r.solver_report;  // an unconverged estimate is not written (below)
@@ -138,7 +138,9 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
     throw InputError(a.log, 0, "", "the solver did not converge (" + r.solver_report +
                                        "): no coefficients file written; the summary above says why");
   }
-  io::write_file_atomically(path, io::coefficients_yaml(planform, plates, provenance, &k));
+  aero::CoefficientsFile file = aero::fitted_coefficients(planform, plates, provenance);
+  file.simple = k;  // the identified constants replace the fit's; the strips stay the lifting line's
+  io::write_file_atomically(path, aero::write_coefficients(file));
   if (!a.summary.empty()) io::write_file_atomically(a.summary, s.str());
   out << s.str() << "wrote " << path << "\n";
   return 0;

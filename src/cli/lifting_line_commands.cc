@@ -11,7 +11,7 @@
 #include "aerobat/aero/sweep.h"
 #include "aerobat/cli/options.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
 #include "commands.h"
 
@@ -250,7 +250,7 @@ int run_fit(const FitArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<aero::PlateCoefficients> plates;
   for (const aero::PlateSweep& s : sweeps) plates.push_back(aero::fit_plate(p.planform, *s.plate, s.solutions));
 
-  io::FitProvenance provenance;
+  aero::FitProvenance provenance;
   provenance.solver = aero::to_string(p.request.solver);
   provenance.stations = p.request.stations;
   if (p.request.solver == aero::SolverKind::kThesis) provenance.fourier_terms = p.request.fourier_terms;
@@ -264,7 +264,7 @@ int run_fit(const FitArgs& a, std::ostream& out, std::ostream& err) {
   provenance.alpha_start_deg = p.range.start_deg;
   provenance.alpha_stop_deg = p.range.stop_deg;
   provenance.alpha_step_deg = p.range.step_deg;
-  io::write_file_atomically(path, io::coefficients_yaml(p.planform, plates, provenance));
+  io::write_file_atomically(path, aero::write_coefficients(aero::fitted_coefficients(p.planform, plates, provenance)));
 
   out << p.planform.name << ": " << provenance.solver << " solver, " << provenance.stations << " stations, "
       << provenance.section_law << " law, alpha " << a.alpha << " deg, rho = " << p.planform.air_density_kg_m3

@@ -11,7 +11,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/elliptic.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/csv.h"
 
 namespace aerobat::report {
@@ -515,8 +515,8 @@ void add_flat_plate_section(const PlanformAero& aero, ReportWriter& writer) {
 void add_coefficients_section(const geometry::Planform& planform, const PlanformAero& aero,
                               const std::string& coefficients_file, const std::string& display_name,
                               ReportWriter& writer) {
-  const aero::AerodynamicConstants file = io::load_coefficients(coefficients_file);
-  io::check_coefficients_match(file, planform, coefficients_file);
+  const aero::AerodynamicConstants file = aero::load_coefficients(coefficients_file);
+  aero::check_coefficients_match(file, planform, coefficients_file);
   const aero::AerodynamicConstants mine = aero::collect_constants(planform, aero.fits);
   writer.heading(2, "Coefficients file");
   writer.paragraph("The simple-model constants (eqs. 2.11, 2.12) of `" + display_name +

@@ -11,7 +11,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/control/lie.h"
 #include "aerobat/error.h"
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::simulation {
@@ -370,8 +370,8 @@ ScenarioModels load_models(const Scenario& sc) {
   if (sc.coefficients_path.empty()) {
     models.constants = aero::compute_constants(planform);
   } else {
-    models.constants = io::load_coefficients(sc.coefficients_path);
-    io::check_coefficients_match(models.constants, planform, sc.coefficients_path);
+    models.constants = aero::load_coefficients(sc.coefficients_path);
+    aero::check_coefficients_match(models.constants, planform, sc.coefficients_path);
   }
   dynamics::resolve_mass_study(models.planform, models.constants);  // a study moves the CG (balance.h)
   if (plant_lifting_line(sc, planform) != planform.solver.lifting_line) {

@@ -1,4 +1,4 @@
-#include "aerobat/io/coefficients.h"
+#include "aerobat/aero/coefficients_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,9 @@
 #include "aerobat/error.h"
 #include "aerobat/io/yaml_reader.h"
 
-namespace aerobat::io {
+namespace aerobat::aero {
+
+namespace yaml = io::yaml;
 
 namespace {
 
@@ -18,14 +20,7 @@ std::string hex(std::uint64_t v) {
   return buffer;
 }
 
-const aero::PlateCoefficients* find(const std::vector<aero::PlateCoefficients>& plates, geometry::PlateKind kind) {
-  for (const auto& p : plates) {
-    if (p.plate == kind) return &p;
-  }
-  return nullptr;
-}
-
-void emit_plate(YAML::Emitter& y, const aero::PlateCoefficients& p) {
+void emit_plate(YAML::Emitter& y, const PlateCoefficients& p) {
   y << YAML::BeginMap;
   y << YAML::Key << "area_m2" << YAML::Value << p.area_m2;
   y << YAML::Key << "span_m" << YAML::Value << p.span_m;
@@ -41,7 +36,7 @@ void emit_plate(YAML::Emitter& y, const aero::PlateCoefficients& p) {
   y << YAML::Key << "K_out_of_wake_kg_m" << YAML::Value << p.K_out_wake_kg_m;
   y << YAML::Key << "K_in_wake_kg_m" << YAML::Value << p.K_in_wake_kg_m;
   y << YAML::Key << "strips" << YAML::Value << YAML::BeginSeq;
-  for (const aero::Strip& s : p.strips) {
+  for (const Strip& s : p.strips) {
     y << YAML::Flow << YAML::BeginMap;
     y << YAML::Key << "surface" << YAML::Value << s.surface;
     y << YAML::Key << "span_m" << YAML::Value << s.span_m;
@@ -59,19 +54,91 @@ void emit_plate(YAML::Emitter& y, const aero::PlateCoefficients& p) {
 
 }  // namespace
 
-std::string coefficients_yaml(const geometry::Planform& planform, const std::vector<aero::PlateCoefficients>& plates,
-                              const FitProvenance& provenance, const aero::SimpleModelConstants* simple_override) {
+bool FitProvenance::operator==(const FitProvenance& o) const {
+  return solver == o.solver && stations == o.stations && fourier_terms == o.fourier_terms &&
+         section_law == o.section_law && lifting_line == o.lifting_line && alpha_start_deg == o.alpha_start_deg &&
+         alpha_stop_deg == o.alpha_stop_deg && alpha_step_deg == o.alpha_step_deg && status == o.status;
+}
+
+namespace {
+
+// What the file holds of a strip and a plate (k_cl is not written: the reader derives it from k_F).
+bool same_in_file(const Strip& a, const Strip& b) {
+  return a.surface == b.surface && a.plate == b.plate && a.span_m == b.span_m && a.width_m == b.width_m &&
+         a.chord_m == b.chord_m && a.x_quarter_chord_m == b.x_quarter_chord_m && a.offset_m == b.offset_m &&
+         a.k_F == b.k_F && a.wake_fraction == b.wake_fraction;
+}
+
+bool same_in_file(const PlateCoefficients& a, const PlateCoefficients& b) {
+  if (a.strips.size() != b.strips.size()) return false;
+  for (std::size_t i = 0; i < a.strips.size(); ++i) {
+    if (!same_in_file(a.strips[i], b.strips[i])) return false;
+  }
+  return a.plate == b.plate && a.area_m2 == b.area_m2 && a.span_m == b.span_m &&
+         a.fit.k_closed_form == b.fit.k_closed_form && a.fit.k_least_squares == b.fit.k_least_squares &&
+         a.fit.k_standard_error == b.fit.k_standard_error && a.fit.rms_residual == b.fit.rms_residual &&
+         a.fit.angles == b.fit.angles && a.angles_flagged == b.angles_flagged &&
+         a.angles_unconverged == b.angles_unconverged && a.k_F == b.k_F && a.K_total_kg_m == b.K_total_kg_m &&
+         a.K_out_wake_kg_m == b.K_out_wake_kg_m && a.K_in_wake_kg_m == b.K_in_wake_kg_m;
+}
+
+}  // namespace
+
+bool CoefficientsFile::operator==(const CoefficientsFile& o) const {
+  if (plates.size() != o.plates.size()) return false;
+  for (std::size_t i = 0; i < plates.size(); ++i) {
+    if (!same_in_file(plates[i], o.plates[i])) return false;
+  }
+  return aircraft == o.aircraft && planform_file == o.planform_file && planform_fingerprint == o.planform_fingerprint &&
+         air_density_kg_m3 == o.air_density_kg_m3 && provenance == o.provenance &&
+         simple.k_h_kg_m == o.simple.k_h_kg_m && simple.k_hp_kg_m == o.simple.k_hp_kg_m &&
+         simple.k_v_kg_m == o.simple.k_v_kg_m && simple.k_vp_kg_m == o.simple.k_vp_kg_m;
+}
+
+AerodynamicConstants CoefficientsFile::constants() const {
+  AerodynamicConstants c;
+  c.aircraft = aircraft;
+  c.planform_fingerprint = planform_fingerprint;
+  c.air_density_kg_m3 = air_density_kg_m3;
+  c.simple = simple;
+  for (const PlateCoefficients& p : plates) c.strips.insert(c.strips.end(), p.strips.begin(), p.strips.end());
+  return c;
+}
+
+CoefficientsFile fitted_coefficients(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates,
+                                     const FitProvenance& provenance) {
+  CoefficientsFile f;
+  f.aircraft = planform.name;
+  f.planform_file = planform.source_file;
+  f.planform_fingerprint = planform.fingerprint();
+  f.air_density_kg_m3 = planform.air_density_kg_m3;
+  f.provenance = provenance;
+  for (const PlateCoefficients& p : plates) {
+    if (p.plate == geometry::PlateKind::kHorizontal) {
+      f.simple.k_h_kg_m = p.K_out_wake_kg_m;
+      f.simple.k_hp_kg_m = p.K_in_wake_kg_m;
+    } else {
+      f.simple.k_v_kg_m = p.K_out_wake_kg_m;
+      f.simple.k_vp_kg_m = p.K_in_wake_kg_m;
+    }
+  }
+  f.plates = plates;
+  return f;
+}
+
+std::string write_coefficients(const CoefficientsFile& f) {
   YAML::Emitter y;
-  y.SetDoublePrecision(12);
+  y.SetDoublePrecision(kCoefficientsDigits);
   y << YAML::Comment("aerobat coefficients file (docs/coefficients-format.md); solver.name says what produced it");
   y << YAML::BeginMap;
   y << YAML::Key << "format" << YAML::Value << "aerobat-coefficients/1";
   y << YAML::Key << "planform" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "aircraft" << YAML::Value << planform.name;
-  y << YAML::Key << "file" << YAML::Value << planform.source_file;
-  y << YAML::Key << "fingerprint" << YAML::Value << hex(planform.fingerprint());
+  y << YAML::Key << "aircraft" << YAML::Value << f.aircraft;
+  y << YAML::Key << "file" << YAML::Value << f.planform_file;
+  y << YAML::Key << "fingerprint" << YAML::Value << hex(f.planform_fingerprint);
   y << YAML::EndMap;
-  y << YAML::Key << "air_density_kg_m3" << YAML::Value << planform.air_density_kg_m3;
+  y << YAML::Key << "air_density_kg_m3" << YAML::Value << f.air_density_kg_m3;
+  const FitProvenance& provenance = f.provenance;
   y << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "name" << YAML::Value << provenance.solver;
   if (!provenance.status.empty()) y << YAML::Key << "status" << YAML::Value << provenance.status;
@@ -83,14 +150,7 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
     << provenance.alpha_stop_deg << provenance.alpha_step_deg << YAML::EndSeq;
   y << YAML::EndMap;
 
-  const auto* h = find(plates, geometry::PlateKind::kHorizontal);
-  const auto* v = find(plates, geometry::PlateKind::kVertical);
-  aero::SimpleModelConstants k;
-  k.k_h_kg_m = h ? h->K_out_wake_kg_m : 0.0;
-  k.k_hp_kg_m = h ? h->K_in_wake_kg_m : 0.0;
-  k.k_v_kg_m = v ? v->K_out_wake_kg_m : 0.0;
-  k.k_vp_kg_m = v ? v->K_in_wake_kg_m : 0.0;
-  if (simple_override) k = *simple_override;
+  const SimpleModelConstants& k = f.simple;
   y << YAML::Key << "simple_model" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "k_h_kg_m" << YAML::Value << k.k_h_kg_m << YAML::Comment("eq. 2.11");
   y << YAML::Key << "k_hp_kg_m" << YAML::Value << k.k_hp_kg_m;
@@ -99,7 +159,7 @@ std::string coefficients_yaml(const geometry::Planform& planform, const std::vec
   y << YAML::EndMap;
 
   y << YAML::Key << "plates" << YAML::Value << YAML::BeginMap;
-  for (const auto& p : plates) {
+  for (const auto& p : f.plates) {
     y << YAML::Key << geometry::to_string(p.plate) << YAML::Value;
     emit_plate(y, p);
   }
@@ -137,10 +197,10 @@ double length(const yaml::Field& field, bool strictly_positive) {
   return bounded(value, field, kMaxLength_m, "1000 m");
 }
 
-aero::Strip read_strip(const yaml::Field& field, geometry::PlateKind plate) {
+Strip read_strip(const yaml::Field& field, geometry::PlateKind plate) {
   const yaml::Map map(field, {"surface", "span_m", "width_m", "chord_m", "x_quarter_chord_m", "offset_m", "k_F",
                               "wake_fraction"});
-  aero::Strip s;
+  Strip s;
   s.plate = plate;
   s.surface = yaml::name(map.required("surface"));
   s.span_m = length(map.required("span_m"), false);
@@ -156,36 +216,97 @@ aero::Strip read_strip(const yaml::Field& field, geometry::PlateKind plate) {
   return s;
 }
 
-void read_plate_strips(const yaml::Field& field, geometry::PlateKind plate, std::vector<aero::Strip>& out) {
+// A fit statistic: for people, not for the models, so any number is taken (nan and inf too, as the
+// writer would print them), and a missing one reads as 0.
+double statistic(const yaml::Map& map, const std::string& key) {
+  const auto field = map.optional(key);
+  if (!field) return 0.0;
+  try {
+    return field->node().as<double>();
+  } catch (const YAML::Exception&) {
+    field->fail("expected a number");
+  }
+  return 0.0;
+}
+
+int count(const yaml::Map& map, const std::string& key) {
+  const auto field = map.optional(key);
+  return field ? yaml::integer(*field, 0, 1000000000) : 0;
+}
+
+PlateCoefficients read_plate(const yaml::Field& field, geometry::PlateKind plate) {
   // The fit statistics are for people; only the strips feed the models.
   const yaml::Map map(field, {"area_m2", "span_m", "k_CL", "k_CL_least_squares", "k_CL_standard_error",
                               "fit_rms_residual", "fit_angles", "angles_resolution_dependent", "angles_unconverged",
                               "k_F", "K_total_kg_m", "K_out_of_wake_kg_m", "K_in_wake_kg_m", "strips"});
-  const std::size_t first = out.size();
+  PlateCoefficients p;
+  p.plate = plate;
+  p.area_m2 = statistic(map, "area_m2");
+  p.span_m = statistic(map, "span_m");
+  p.fit.k_closed_form = statistic(map, "k_CL");
+  p.fit.k_least_squares = statistic(map, "k_CL_least_squares");
+  p.fit.k_standard_error = statistic(map, "k_CL_standard_error");
+  p.fit.rms_residual = statistic(map, "fit_rms_residual");
+  p.fit.angles = count(map, "fit_angles");
+  p.angles_flagged = count(map, "angles_resolution_dependent");
+  p.angles_unconverged = count(map, "angles_unconverged");
+  p.k_F = statistic(map, "k_F");
+  p.K_total_kg_m = statistic(map, "K_total_kg_m");
+  p.K_out_wake_kg_m = statistic(map, "K_out_of_wake_kg_m");
+  p.K_in_wake_kg_m = statistic(map, "K_in_wake_kg_m");
+  std::vector<Strip>& out = p.strips;
   for (const yaml::Field& strip : yaml::sequence(map.required("strips"), 1, "strips")) {
     out.push_back(read_strip(strip, plate));
     // A surface has one strip per station: the same surface at the same span twice is a duplicated
     // line, which would count that strip's force twice.
-    for (std::size_t j = first; j + 1 < out.size(); ++j) {
+    for (std::size_t j = 0; j + 1 < out.size(); ++j) {
       if (out[j].surface == out.back().surface && out[j].span_m == out.back().span_m) {
         strip.fail("duplicate strip: surface '" + out.back().surface + "' at span_m " + std::to_string(out.back().span_m) +
-                   " is listed twice (strip " + std::to_string(j - first) + ")");
+                   " is listed twice (strip " + std::to_string(j) + ")");
       }
     }
   }
+  return p;
+}
+
+FitProvenance read_provenance(const yaml::Field& field) {
+  const yaml::Map map(field, {"name", "status", "stations", "fourier_terms", "section_law", "lifting_line", "alpha_deg"});
+  FitProvenance p;
+  // Provenance text as the writer wrote it: any scalar, empty included (a caller may leave a field unset).
+  const auto text = [&](const std::string& key) {
+    const auto f = map.optional(key);
+    if (!f) return std::string();
+    if (!f->node().IsScalar()) f->fail("expected a string, got " + yaml::kind_of(f->node()));
+    return f->node().Scalar();
+  };
+  p.solver = text("name");
+  p.status = text("status");
+  p.stations = count(map, "stations");
+  p.fourier_terms = count(map, "fourier_terms");
+  p.section_law = text("section_law");
+  p.lifting_line = text("lifting_line");
+  if (const auto alpha = map.optional("alpha_deg")) {
+    const std::vector<yaml::Field> range = yaml::sequence(*alpha, 3, "alpha_deg [start, stop, step]");
+    if (range.size() != 3) alpha->fail("expected [start, stop, step]");
+    p.alpha_start_deg = yaml::finite(range[0]);
+    p.alpha_stop_deg = yaml::finite(range[1]);
+    p.alpha_step_deg = yaml::finite(range[2]);
+  }
+  return p;
 }
 
 }  // namespace
 
-aero::AerodynamicConstants parse_coefficients(const std::string& text, const std::string& source) {
+CoefficientsFile parse_coefficients_file(const std::string& text, const std::string& source) {
   const yaml::Field root(yaml::load_document(text, source, "format", "a coefficients file"), "", source);
   const yaml::Map map(root, {"format", "planform", "air_density_kg_m3", "solver", "simple_model", "plates"});
   const yaml::Field format = map.required("format");
   if (yaml::name(format) != kFormat) format.fail(std::string("unsupported format; expected ") + kFormat);
 
-  aero::AerodynamicConstants c;
+  CoefficientsFile c;
   const yaml::Map planform(map.required("planform"), {"aircraft", "file", "fingerprint"});
   c.aircraft = yaml::name(planform.required("aircraft"));
+  if (const auto file = planform.optional("file")) c.planform_file = yaml::name(*file);
   const yaml::Field fingerprint = planform.required("fingerprint");
   const std::string hex_text = yaml::name(fingerprint);
   // Digits only: std::stoull alone would also take a sign or a "0x" prefix ("-123456789abcdef" read
@@ -196,6 +317,7 @@ aero::AerodynamicConstants parse_coefficients(const std::string& text, const std
   c.planform_fingerprint = std::stoull(hex_text, nullptr, 16);
   c.air_density_kg_m3 = bounded(yaml::positive(map.required("air_density_kg_m3")), map.required("air_density_kg_m3"),
                                 kMaxAirDensity_kg_m3, "10 kg/m^3");
+  if (const auto solver = map.optional("solver")) c.provenance = read_provenance(*solver);
 
   const yaml::Map simple(map.required("simple_model"), {"k_h_kg_m", "k_hp_kg_m", "k_v_kg_m", "k_vp_kg_m"});
   c.simple.k_h_kg_m = non_negative(simple.required("k_h_kg_m"));
@@ -204,14 +326,16 @@ aero::AerodynamicConstants parse_coefficients(const std::string& text, const std
   c.simple.k_vp_kg_m = non_negative(simple.required("k_vp_kg_m"));
 
   const yaml::Map plates(map.required("plates"), {"horizontal", "vertical"});
-  read_plate_strips(plates.required("horizontal"), geometry::PlateKind::kHorizontal, c.strips);
+  c.plates.push_back(read_plate(plates.required("horizontal"), geometry::PlateKind::kHorizontal));
   if (const auto vertical = plates.optional("vertical")) {
-    read_plate_strips(*vertical, geometry::PlateKind::kVertical, c.strips);
+    c.plates.push_back(read_plate(*vertical, geometry::PlateKind::kVertical));
   }
   // A simple-model constant is (rho/2) S k_F summed over a plate: bounded by the same magnitude test
   // on k_F over the strips' whole area.
   double area_m2 = 0.0;
-  for (const aero::Strip& s : c.strips) area_m2 += s.width_m * s.chord_m;
+  for (const PlateCoefficients& p : c.plates) {
+    for (const Strip& s : p.strips) area_m2 += s.width_m * s.chord_m;
+  }
   const double max_k_kg_m = 0.5 * c.air_density_kg_m3 * area_m2 * kMaxForceConstant;
   for (const char* key : {"k_h_kg_m", "k_hp_kg_m", "k_v_kg_m", "k_vp_kg_m"}) {
     const yaml::Field f = simple.required(key);
@@ -223,11 +347,15 @@ aero::AerodynamicConstants parse_coefficients(const std::string& text, const std
   return c;
 }
 
-aero::AerodynamicConstants load_coefficients(const std::string& path) {
+AerodynamicConstants parse_coefficients(const std::string& text, const std::string& source) {
+  return parse_coefficients_file(text, source).constants();
+}
+
+AerodynamicConstants load_coefficients(const std::string& path) {
   return parse_coefficients(yaml::read_text_file(path), path);
 }
 
-void check_coefficients_match(const aero::AerodynamicConstants& c, const geometry::Planform& planform,
+void check_coefficients_match(const AerodynamicConstants& c, const geometry::Planform& planform,
                               const std::string& source) {
   if (c.planform_fingerprint == planform.fingerprint()) return;
   throw InputError(source, 0, "planform.fingerprint",
@@ -237,4 +365,4 @@ void check_coefficients_match(const aero::AerodynamicConstants& c, const geometr
                    hex(c.planform_fingerprint));
 }
 
-}  // namespace aerobat::io
+}  // namespace aerobat::aero
