@@ -41,10 +41,63 @@ if(AEROBAT_FUZZ)
   target_link_options(aerobat_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The library: one source folder per stage of the pipeline (see docs/architecture.md).
-file(GLOB_RECURSE AEROBAT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
-list(FILTER AEROBAT_SOURCES EXCLUDE REGEX ".*/src/main\\.cc$")
-add_library(aerobat ${AEROBAT_SOURCES})
+# The library: one target per stage of the pipeline, aerobat_<stage> built from src/<stage>/ with its
+# headers in include/aerobat/<stage>/ (docs/architecture.md). Each stage links the earlier stages it
+# reads from and nothing later, in the order of the data flow, and the table of those links is
+# written to the build tree, where tests/layering_test.cc checks every #include against it: a header
+# of a later stage included from an earlier one fails the tests. math/ is header-only and open to all.
+add_library(aerobat_math INTERFACE)
+target_include_directories(aerobat_math INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(aerobat_math INTERFACE cxx_std_17)
+target_link_libraries(aerobat_math INTERFACE Eigen3::Eigen)
+set(AEROBAT_STAGE_TABLE "# stage: the earlier stages whose headers it may include (CMakeLists.txt, aerobat_stage)\n")
+set(AEROBAT_STAGE_TARGETS aerobat_math)
+set(AEROBAT_SOURCES "")
+# aerobat_stage(<stage> TARGET <name> SOURCES <globs under src/> READS <stages> PACKAGES <private packages>)
+macro(aerobat_stage stage)
+  cmake_parse_arguments(_stage "" "TARGET" "SOURCES;READS;PACKAGES" ${ARGN})
+  if(NOT _stage_TARGET)
+    set(_stage_TARGET aerobat_${stage})
+  endif()
+  set(_stage_sources "")
+  foreach(_pattern IN LISTS _stage_SOURCES)
+    file(GLOB _found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${_pattern})
+    list(APPEND _stage_sources ${_found})
+  endforeach()
+  add_library(${_stage_TARGET} ${_stage_sources})
+  set(_stage_links aerobat_math)
+  foreach(_read IN LISTS _stage_READS)
+    list(APPEND _stage_links ${AEROBAT_TARGET_OF_${_read}})
+  endforeach()
+  target_link_libraries(${_stage_TARGET} PUBLIC ${_stage_links} PRIVATE $<BUILD_INTERFACE:aerobat_warnings> ${_stage_PACKAGES})
+  target_compile_definitions(${_stage_TARGET} PRIVATE AEROBAT_VERSION="${PROJECT_VERSION}")
+  set(AEROBAT_TARGET_OF_${stage} ${_stage_TARGET})
+  list(APPEND AEROBAT_STAGE_TARGETS ${_stage_TARGET})
+  list(APPEND AEROBAT_SOURCES ${_stage_sources})
+  string(REPLACE ";" " " _reads "${_stage_READS}")
+  string(APPEND AEROBAT_STAGE_TABLE "${stage}: ${_reads}\n")
+endmacro()
+# error.h (InputError, NumericalError) belongs to io, the infrastructure every stage reads.
+aerobat_stage(io SOURCES error.cc io/*.cc PACKAGES yaml-cpp)
+aerobat_stage(geometry SOURCES geometry/*.cc READS io PACKAGES yaml-cpp)
+aerobat_stage(aero SOURCES aero/*.cc READS geometry io PACKAGES Ceres::ceres yaml-cpp)
+aerobat_stage(dynamics SOURCES dynamics/*.cc READS aero geometry io PACKAGES Ceres::ceres)
+aerobat_stage(control SOURCES control/*.cc READS dynamics aero io PACKAGES Ceres::ceres NLopt::nlopt)
+aerobat_stage(simulation SOURCES simulation/*.cc READS control dynamics aero geometry io PACKAGES yaml-cpp)
+aerobat_stage(identification SOURCES identification/*.cc READS simulation dynamics geometry io
+              PACKAGES Ceres::ceres yaml-cpp ${SuiteSparse_LIBRARIES})
+aerobat_stage(viz SOURCES viz/*.cc READS simulation geometry io PACKAGES yaml-cpp)
+aerobat_stage(report SOURCES report/*.cc READS viz simulation dynamics aero geometry io)
+# The command-line program's commands (src/cli/); the executable below is src/main.cc alone.
+aerobat_stage(cli TARGET aerobat_commands SOURCES cli/*.cc
+              READS report viz identification simulation dynamics aero geometry io PACKAGES CLI11::CLI11 yaml-cpp)
+file(WRITE ${PROJECT_BINARY_DIR}/aerobat_stages.txt "${AEROBAT_STAGE_TABLE}")
+# The whole library, aerobat::aerobat: every stage.
+add_library(aerobat INTERFACE)
+target_link_libraries(aerobat INTERFACE ${AEROBAT_STAGE_TARGETS})
+add_library(aerobat::aerobat ALIAS aerobat)
 # The multi-surface lifting line's Biot-Savart loop vectorises only when sqrt need not set errno
 # (its arguments are sums of squares plus a positive core: never negative). docs/performance.md.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/multi_surface.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
@@ -52,15 +105,6 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/multi_surface.cc PROP
 # argument become one sincos, sqrt stays inline. The values are the same; docs/performance.md.
 file(GLOB AEROBAT_ERRNO_FREE_SOURCES ${PROJECT_SOURCE_DIR}/src/control/*.cc ${PROJECT_SOURCE_DIR}/src/dynamics/*.cc)
 set_source_files_properties(${AEROBAT_ERRNO_FREE_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-add_library(aerobat::aerobat ALIAS aerobat)
-target_include_directories(aerobat PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_compile_features(aerobat PUBLIC cxx_std_17)
-target_link_libraries(aerobat
-  PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:aerobat_warnings> Ceres::ceres NLopt::nlopt yaml-cpp CLI11::CLI11 ${SuiteSparse_LIBRARIES})
-target_compile_definitions(aerobat PRIVATE AEROBAT_VERSION="${PROJECT_VERSION}")
 # The bundled data (io/data_dir.h): the source tree is a fallback only for executables inside this build
 # tree; an installed aerobat finds share/aerobat beside its bin/. Only this one file sees the paths.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_dir.cc PROPERTIES COMPILE_DEFINITIONS
@@ -90,8 +134,12 @@ if(AEROBAT_BUILD_PYTHON)
     message(FATAL_ERROR "AEROBAT_BUILD_PYTHON=ON needs Python3 (Interpreter, Development.Module) and pybind11 2.10: "
                         "run tools/install-deps.sh (python3-dev, pybind11-dev)")
   endif()
-  # The static library is linked into a shared module: position-independent code.
-  set_target_properties(aerobat PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # The static libraries are linked into a shared module: position-independent code.
+  foreach(_target IN LISTS AEROBAT_STAGE_TARGETS)
+    if(NOT _target STREQUAL aerobat_math)
+      set_target_properties(${_target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
+  endforeach()
   add_subdirectory(python)
 endif()
 
@@ -101,7 +149,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(AEROBAT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/aerobat)
 set(AEROBAT_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aerobat)
-install(TARGETS aerobat aerobat_cli EXPORT aerobatTargets
+install(TARGETS aerobat ${AEROBAT_STAGE_TARGETS} aerobat_cli EXPORT aerobatTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

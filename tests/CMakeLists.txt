@@ -6,7 +6,8 @@ add_executable(aerobat_tests ${AEROBAT_TEST_SOURCES})
 target_link_libraries(aerobat_tests PRIVATE aerobat aerobat_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(aerobat_tests PRIVATE
   AEROBAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROBAT_CLI_PATH="$<TARGET_FILE:aerobat_cli>")
+  AEROBAT_CLI_PATH="$<TARGET_FILE:aerobat_cli>"
+  AEROBAT_STAGE_TABLE_PATH="${PROJECT_BINARY_DIR}/aerobat_stages.txt")
 add_dependencies(aerobat_tests aerobat_cli)
 gtest_discover_tests(aerobat_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 # The committed report's regression test reruns the whole pipeline: in the Release build only (under
