@@ -9,6 +9,7 @@
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
+#include "aerobat/math/scalar.h"
 #include "aerobat/report/balance_section.h"
 #include "commands.h"
 
@@ -62,7 +63,7 @@ std::string text_summary(const dynamics::BalanceReport& b, const std::string& so
       os << t.note << "\n";
       continue;
     }
-    os << "alpha " << number(t.alpha_rad * 180.0 / 3.14159265358979323846) << " deg, thrust " << number(t.thrust_N)
+    os << "alpha " << number(t.alpha_rad * 180.0 / math::kPi) << " deg, thrust " << number(t.thrust_N)
        << " N, pitch moment required " << number(t.moment_required_B_Nm.y()) << " N m"
        << (t.feasible ? "" : " (" + t.note + ")") << "\n";
   }

@@ -11,6 +11,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
+#include "aerobat/math/scalar.h"
 #include "aerobat/simulation/campaign_shards.h"
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/critical_rate.h"
@@ -23,7 +24,6 @@ namespace aerobat::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 /// A flag's value must be finite and >= 0 (CLI11 lets "nan" through its range checks).
 double non_negative(double value, const std::string& flag) {
@@ -46,7 +46,7 @@ simulation::EstimatorNoise to_noise(const NoiseArgs& n) {
   simulation::EstimatorNoise e;
   e.position_m = non_negative(n.position_m, "--noise-position-m");
   e.velocity_mps = non_negative(n.velocity_mps, "--noise-velocity-mps");
-  e.attitude_rad = non_negative(n.attitude_deg, "--noise-attitude-deg") * kDegToRad;
+  e.attitude_rad = non_negative(n.attitude_deg, "--noise-attitude-deg") * math::kRadiansPerDegree;
   e.rate_radps = non_negative(n.rate_radps, "--noise-rate-radps");
   return e;
 }
@@ -382,7 +382,7 @@ int run_montecarlo(const MonteCarloArgs& a, std::ostream& out, std::ostream& err
   spec.seed = a.seed;
   spec.max_position_error_m = non_negative(a.position_error_m, "--position-error-m");
   spec.max_velocity_error_mps = non_negative(a.velocity_error_mps, "--velocity-error-mps");
-  spec.max_attitude_error_rad = non_negative(a.attitude_error_deg, "--attitude-error-deg") * kDegToRad;
+  spec.max_attitude_error_rad = non_negative(a.attitude_error_deg, "--attitude-error-deg") * math::kRadiansPerDegree;
   auto fraction = [](double percent, const std::string& flag) {
     if (!(non_negative(percent, flag) < 100.0)) throw InputError("", 0, flag, "must be < 100 %", std::to_string(percent));
     return percent / 100.0;

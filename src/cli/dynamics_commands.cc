@@ -12,13 +12,12 @@
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
+#include "aerobat/math/scalar.h"
 #include "commands.h"
 
 namespace aerobat::cli {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 std::string number(double v) {
   char buffer[40];
@@ -117,7 +116,7 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
     const std::vector<dynamics::TrimPoint> points = dynamics::trim_sweep(vehicle, speeds.values());
     for (const dynamics::TrimPoint& p : points) {
       csv << name << ',' << number(p.speed_mps) << ',' << p.found << ',' << p.feasible << ','
-          << number(p.alpha_rad * kDegPerRad) << ',' << number(p.thrust_N) << ',' << number(p.residual_N) << ','
+          << number(p.alpha_rad * math::kDegreesPerRadian) << ',' << number(p.thrust_N) << ',' << number(p.residual_N) << ','
           << number(p.moment_required_B_Nm.x()) << ',' << number(p.moment_required_B_Nm.y()) << ','
           << number(p.moment_required_B_Nm.z()) << ',' << p.iterations << ",\"" << p.note << "\"\n";
       if (!p.feasible) {
@@ -174,7 +173,7 @@ int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
   long rows = 0;
   for (double alpha_deg : alphas) {
     for (double beta_deg : betas) {
-      const double al = alpha_deg / kDegPerRad, be = beta_deg / kDegPerRad;
+      const double al = alpha_deg / math::kDegreesPerRadian, be = beta_deg / math::kDegreesPerRadian;
       const Eigen::Vector3d v(a.speed_mps * std::cos(al) * std::cos(be), a.speed_mps * std::sin(be),
                               a.speed_mps * std::sin(al) * std::cos(be));
       for (double p : rates) for (double q : rates) for (double r : rates) {

@@ -13,13 +13,12 @@
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
+#include "aerobat/math/scalar.h"
 #include "commands.h"
 
 namespace aerobat::cli {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 void add_lifting_line_options(CLI::App& cmd, LiftingLineArgs& a) {
   cmd.add_option("planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
@@ -103,11 +102,11 @@ void summarise(const std::vector<aero::PlateSweep>& sweeps, aero::SolverKind sol
     std::vector<double> unconverged, flagged, regularised;
     int iterations = 0;
     for (const aero::PlateSolution& sol : s.solutions) {
-      if (!sol.converged()) unconverged.push_back(sol.alpha_rad * kDegPerRad);
-      if (sol.resolution_dependent) flagged.push_back(sol.alpha_rad * kDegPerRad);
+      if (!sol.converged()) unconverged.push_back(sol.alpha_rad * math::kDegreesPerRadian);
+      if (sol.resolution_dependent) flagged.push_back(sol.alpha_rad * math::kDegreesPerRadian);
       // Only where the row says regularised=1: a resolution-dependent angle may also have been skipped
       // (90 deg with the linear law), and then no answer was returned (issue 13).
-      if (sol.regularised) regularised.push_back(sol.alpha_rad * kDegPerRad);
+      if (sol.regularised) regularised.push_back(sol.alpha_rad * math::kDegreesPerRadian);
       iterations += sol.iterations;
     }
     os << geometry::to_string(s.plate->kind) << " plate: " << s.solutions.size() << " angles, "
@@ -141,7 +140,7 @@ std::string angles_csv(const std::vector<aero::PlateSweep>& sweeps) {
         "resolution_change,regularised\n";
   for (const aero::PlateSweep& s : sweeps) {
     for (const aero::PlateSolution& sol : s.solutions) {
-      os << geometry::to_string(s.plate->kind) << ',' << number(sol.alpha_rad * kDegPerRad) << ',' << number(sol.CL)
+      os << geometry::to_string(s.plate->kind) << ',' << number(sol.alpha_rad * math::kDegreesPerRadian) << ',' << number(sol.CL)
          << ',' << number(sol.CN) << ',' << number(sol.CDi) << ',' << sol.converged() << ','
          << aero::to_string(sol.status) << ',' << sol.iterations << ',' << number(sol.residual) << ','
          << sol.resolution_checked << ',' << sol.resolution_dependent << ',' << number(sol.resolution_change) << ','
@@ -159,9 +158,9 @@ std::string stations_csv(const std::vector<aero::PlateSweep>& sweeps) {
     for (const aero::PlateSolution& sol : s.solutions) {
       if (sol.G_m.size() != sol.stations.size()) continue;  // a skipped solve has no distribution
       for (int i = 0; i < sol.stations.size(); ++i) {
-        os << geometry::to_string(s.plate->kind) << ',' << number(sol.alpha_rad * kDegPerRad) << ',' << i << ','
+        os << geometry::to_string(s.plate->kind) << ',' << number(sol.alpha_rad * math::kDegreesPerRadian) << ',' << i << ','
            << number(sol.stations.s_m[i]) << ',' << number(sol.stations.chord_m[i]) << ',' << number(sol.G_m[i])
-           << ',' << number(sol.w[i]) << ',' << number(sol.a_eff_rad[i] * kDegPerRad) << ',' << number(sol.cl[i])
+           << ',' << number(sol.w[i]) << ',' << number(sol.a_eff_rad[i] * math::kDegreesPerRadian) << ',' << number(sol.cl[i])
            << ',' << number(sol.cn[i]) << ',' << sol.converged() << ',' << sol.resolution_dependent << ','
            << sol.regularised << '\n';
       }
@@ -223,8 +222,8 @@ int run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       const aero::WingTailInterference i = aero::wing_tail_interference(
           p.planform.horizontal, a.tail_downwash.substr(0, comma), a.tail_downwash.substr(comma + 1), *law, alpha,
           p.request.stations);
-      out << "tail downwash at alpha = " << number(alpha * kDegPerRad) << " deg (multi_surface, " << p.request.stations
-          << " stations each): epsilon = " << number(i.downwash_rad * kDegPerRad) << " deg, de/da = "
+      out << "tail downwash at alpha = " << number(alpha * math::kDegreesPerRadian) << " deg (multi_surface, " << p.request.stations
+          << " stations each): epsilon = " << number(i.downwash_rad * math::kDegreesPerRadian) << " deg, de/da = "
           << number(i.downwash_derivative) << "; wing C_L = " << number(i.wing_CL) << ", dC_L/da = "
           << number(i.wing_lift_slope) << " /rad (alone " << number(i.isolated_wing_lift_slope) << "); tail C_L = "
           << number(i.tail_CL) << ", dC_L/da = " << number(i.tail_lift_slope) << " /rad, a_t = "

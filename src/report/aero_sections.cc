@@ -13,19 +13,17 @@
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::report {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
 /// Two sweep angles are the same grid point when they differ by less than this [deg].
 constexpr double kSameAngleDeg = 1e-9;
 /// Angle of the linear-law lift-slope solves (docs/lifting-line.md sec. 7) [deg].
 constexpr double kLiftSlopeAngleDeg = 0.01;
 /// Section slope of the linear law [1/rad].
-constexpr double kTwoPi = 2.0 * kPi;
 
 /// Glauert's series for flat rectangular wings, linear law a0 = 2 pi (docs/references.md, "Known answers").
 struct GlauertAnchor {
@@ -55,7 +53,7 @@ int flag_of(const aero::PlateSolution& s) {
 std::vector<double> sweep_grid_rad(double step_deg) {
   std::vector<double> alphas;
   const int count = static_cast<int>(std::lround(90.0 / step_deg));
-  for (int i = 0; i <= count; ++i) alphas.push_back(i * step_deg / kDegPerRad);
+  for (int i = 0; i <= count; ++i) alphas.push_back(i * step_deg / math::kDegreesPerRadian);
   return alphas;
 }
 
@@ -94,15 +92,15 @@ std::string angle_list(const std::vector<double>& degrees, double step_deg) {
 }
 
 double step_deg_of(const PlanformAero& aero) {
-  return aero.alphas_rad.size() > 1 ? (aero.alphas_rad[1] - aero.alphas_rad[0]) * kDegPerRad : 90.0;
+  return aero.alphas_rad.size() > 1 ? (aero.alphas_rad[1] - aero.alphas_rad[0]) * math::kDegreesPerRadian : 90.0;
 }
 
 /// Index of the grid angle nearest `target_deg`.
 std::size_t nearest_angle(const std::vector<aero::PlateSolution>& solutions, double target_deg) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < solutions.size(); ++i) {
-    if (std::abs(solutions[i].alpha_rad * kDegPerRad - target_deg) <
-        std::abs(solutions[best].alpha_rad * kDegPerRad - target_deg)) {
+    if (std::abs(solutions[i].alpha_rad * math::kDegreesPerRadian - target_deg) <
+        std::abs(solutions[best].alpha_rad * math::kDegreesPerRadian - target_deg)) {
       best = i;
     }
   }
@@ -177,11 +175,11 @@ void add_lift_curve_section(const geometry::Planform& planform, const PlanformAe
     int regularised_count = 0, unconverged = 0;
     for (const aero::PlateSolution& s : sweep.solutions) {
       const double a = s.alpha_rad;
-      data.add_row({a * kDegPerRad, s.CL, s.CN, s.CDi, k * std::sin(2.0 * a), fit.k_F * std::sin(a),
+      data.add_row({a * math::kDegreesPerRadian, s.CL, s.CN, s.CDi, k * std::sin(2.0 * a), fit.k_F * std::sin(a),
                     static_cast<int>(s.converged()), static_cast<int>(s.resolution_dependent),
                     static_cast<int>(s.regularised), s.resolution_change, flag_of(s)});
       if (s.regularised) {
-        regularised.push_back(a * kDegPerRad);
+        regularised.push_back(a * math::kDegreesPerRadian);
         ++regularised_count;
       }
       if (!s.converged()) ++unconverged;
@@ -253,7 +251,7 @@ void add_circulation_section(const PlanformAero& aero, const AeroReportOptions& 
     for (std::size_t c = 0; c < options.circulation_angles_deg.size(); ++c) {
       const double target = options.circulation_angles_deg[c];
       const auto it = std::find_if(sweep.solutions.begin(), sweep.solutions.end(), [&](const aero::PlateSolution& s) {
-        return std::abs(s.alpha_rad * kDegPerRad - target) < kSameAngleDeg;
+        return std::abs(s.alpha_rad * math::kDegreesPerRadian - target) < kSameAngleDeg;
       });
       if (it == sweep.solutions.end()) continue;  // validate() keeps the angles on the grid
       const aero::PlateSolution& s = *it;
@@ -262,7 +260,7 @@ void add_circulation_section(const PlanformAero& aero, const AeroReportOptions& 
         continue;
       }
       for (int i = 0; i < s.stations.size(); ++i) {
-        data.add_row({target, i, s.stations.s_m[i], s.stations.chord_m[i], s.G_m[i], s.w[i], s.a_eff_rad[i] * kDegPerRad,
+        data.add_row({target, i, s.stations.s_m[i], s.stations.chord_m[i], s.G_m[i], s.w[i], s.a_eff_rad[i] * math::kDegreesPerRadian,
                       s.cl[i], static_cast<int>(s.converged()), static_cast<int>(s.resolution_dependent),
                       static_cast<int>(s.regularised)});
       }
@@ -306,12 +304,12 @@ std::vector<LiftSlopeCheck> compute_lift_slope_checks(const std::string& planfor
     request.section_law = geometry::SectionLawKind::kLinear;
     request.stations = options.glauert_stations;
     request.regularised_terms = wing.solver.regularised_terms;
-    request.alphas_rad = {kLiftSlopeAngleDeg / kDegPerRad};
+    request.alphas_rad = {kLiftSlopeAngleDeg / math::kDegreesPerRadian};
     const std::vector<aero::PlateSweep> sweeps = aero::sweep_planform(wing, request);
     const aero::PlateSolution& s = sweeps.front().solutions.front();
     check.aspect_ratio = wing.horizontal.aspect_ratio();
     check.CL_alpha_per_rad = s.CL / s.alpha_rad;
-    check.span_efficiency = s.CL * s.CL / (kPi * check.aspect_ratio * s.CDi);
+    check.span_efficiency = s.CL * s.CL / (math::kPi * check.aspect_ratio * s.CDi);
   };
   std::vector<LiftSlopeCheck> checks;
   for (const GlauertAnchor& anchor : kGlauert) {
@@ -328,7 +326,7 @@ std::vector<LiftSlopeCheck> compute_lift_slope_checks(const std::string& planfor
   LiftSlopeCheck check;
   check.wing = "elliptic";
   lift_slope(elliptic, check);
-  check.CL_alpha_expected_per_rad = aero::elliptic_lift_slope(check.aspect_ratio, kTwoPi);
+  check.CL_alpha_expected_per_rad = aero::elliptic_lift_slope(check.aspect_ratio, math::kTwoPi);
   check.span_efficiency_expected = 1.0;
   checks.push_back(check);
   return checks;
@@ -348,7 +346,7 @@ EllipticCheck compute_elliptic_check(const std::string& planforms_dir, const Aer
   EllipticCheck check;
   for (const aero::PlateSolution& s : sweeps.front().solutions) {
     const aero::EllipticWingAnswer exact = aero::elliptic_wing_flat_plate(s.alpha_rad, aspect_ratio);
-    check.alpha_deg.push_back(s.alpha_rad * kDegPerRad);
+    check.alpha_deg.push_back(s.alpha_rad * math::kDegreesPerRadian);
     check.CL_lifting_line.push_back(s.CL);
     check.CL_scalar_equation.push_back(exact.on_branch ? exact.CL : std::numeric_limits<double>::quiet_NaN());
     const double difference = std::abs(s.CL - check.CL_scalar_equation.back());
@@ -391,7 +389,7 @@ void add_known_answers_section(const std::string& planforms_dir, const AeroRepor
   CsvTable curve({"aspect_ratio", "CL_alpha_elliptic_per_rad"});
   for (int i = 0; i <= 40; ++i) {
     const double ar = 2.0 + 0.25 * i;
-    curve.add_row({ar, aero::elliptic_lift_slope(ar, kTwoPi)});
+    curve.add_row({ar, aero::elliptic_lift_slope(ar, math::kTwoPi)});
   }
   writer.write_csv("lift_slope_elliptic_theory.csv", curve);
   FigureSpec figure;
@@ -473,14 +471,14 @@ void add_flat_plate_section(const PlanformAero& aero, ReportWriter& writer) {
                    "CN_cory_tedrake", "regularised"});
     for (const aero::PlateSolution& s : sweep.solutions) {
       const double a = s.alpha_rad;
-      data.add_row({a * kDegPerRad, s.CN, k_F * std::sin(a), kTwoPi * std::sin(a), hoerner_lindenberg_CN(a, ar),
+      data.add_row({a * math::kDegreesPerRadian, s.CN, k_F * std::sin(a), math::kTwoPi * std::sin(a), hoerner_lindenberg_CN(a, ar),
                     cory_tedrake_CN(a), static_cast<int>(s.regularised)});
     }
     writer.write_csv(csv, data);
     for (double target : {45.0, 90.0}) {
       const aero::PlateSolution& s = sweep.solutions[nearest_angle(sweep.solutions, target)];
       const double a = s.alpha_rad;
-      summary.add_row({name, ar, a * kDegPerRad, s.CN, k_F * std::sin(a), kTwoPi * std::sin(a),
+      summary.add_row({name, ar, a * math::kDegreesPerRadian, s.CN, k_F * std::sin(a), math::kTwoPi * std::sin(a),
                        hoerner_lindenberg_CN(a, ar), cory_tedrake_CN(a), s.CN / hoerner_lindenberg_CN(a, ar)});
     }
     FigureSpec figure;

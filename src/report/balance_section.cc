@@ -1,13 +1,12 @@
 // The balance section of `aerobat report` (docs/report.md, "Balance").
 #include "aerobat/report/balance_section.h"
+#include "aerobat/math/scalar.h"
 
 #include <cmath>
 #include <limits>
 
 namespace aerobat::report {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 std::string speed_text(double v) { return format_number(v); }
 
@@ -41,7 +40,7 @@ std::vector<BalanceQuantity> balance_quantities(const dynamics::BalanceReport& b
   for (const dynamics::TrimPoint& t : b.trims) {
     const std::string at = "_at_" + speed_text(t.speed_mps) + "_mps";
     const std::string what = t.speed_mps > 0.0 ? "level flight at " + speed_text(t.speed_mps) + " m/s" : "hover";
-    q.push_back({"trim_alpha_deg" + at, t.found ? t.alpha_rad * kDegPerRad : nan, what + ": angle of attack"});
+    q.push_back({"trim_alpha_deg" + at, t.found ? t.alpha_rad * math::kDegreesPerRadian : nan, what + ": angle of attack"});
     q.push_back({"trim_thrust_N" + at, t.found ? t.thrust_N : nan, what + ": thrust"});
     q.push_back({"trim_My_required_Nm" + at, t.found ? t.moment_required_B_Nm.y() : nan,
                  what + ": pitch moment the actuator must supply (> 0 nose up)"});

@@ -12,6 +12,7 @@
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/math/scalar.h"
 #include "aerobat/simulation/monte_carlo.h"
 #include "aerobat/viz/replay.h"
 
@@ -23,7 +24,6 @@ namespace fs = std::filesystem;
 
 /// Figures show the logs at this interval at most: enough for curves of seconds, small enough to commit.
 constexpr double kFigureInterval_s = 0.05;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 /// Tick labels of logarithmic axes (gnuplot's default prints every decade with seven decimals).
 constexpr const char* kLogFormat = "set format y '%.0e'";
 
@@ -161,7 +161,7 @@ void add_fidelity_tables(const std::vector<simulation::CompareRow>& metrics, Rep
     if (r.result.completed()) {
       const std::vector<Cell> measured = {r.rms_position_error_m, r.max_position_error_m,
                                           r.rms_position_error_after_transient_m,
-                                          r.max_attitude_error_after_transient_rad * kRadToDeg, r.peak_angular_rate_radps,
+                                          r.max_attitude_error_after_transient_rad * math::kDegreesPerRadian, r.peak_angular_rate_radps,
                                           r.peak_angular_acceleration_radps2, r.peak_angular_acceleration_in_hover_radps2,
                                           r.peak_moment_Nm, r.peak_thrust_N, r.thrust_saturated_s, r.moment_saturated_s,
                                           r.infeasible_lookup_s, "-", "-"};
@@ -349,11 +349,11 @@ void add_monte_carlo_campaign(const CampaignResults& campaign, ReportWriter& wri
                 "**%zu of %zu succeeded (%.1f %%, 95 %% Wilson interval %.1f-%.1f %%); %zu diverged.**",
                 s.runs, static_cast<unsigned long long>(spec.seed), format_number(spec.max_position_error_m).c_str(),
                 format_number(spec.max_velocity_error_mps).c_str(),
-                format_number(spec.max_attitude_error_rad * kRadToDeg).c_str(),
+                format_number(spec.max_attitude_error_rad * math::kDegreesPerRadian).c_str(),
                 format_number(100 * spec.k_fraction).c_str(), format_number(100 * spec.mass_fraction).c_str(),
                 format_number(100 * spec.inertia_fraction).c_str(), format_number(spec.noise.position_m).c_str(),
                 format_number(spec.noise.velocity_mps).c_str(),
-                format_number(spec.noise.attitude_rad * kRadToDeg).c_str(),
+                format_number(spec.noise.attitude_rad * math::kDegreesPerRadian).c_str(),
                 format_number(spec.noise.rate_radps).c_str(), format_number(spec.success_position_error_m).c_str(),
                 s.successes, s.runs, 100 * s.rate, 100 * s.wilson_lower, 100 * s.wilson_upper, s.diverged);
   writer.paragraph(text);
@@ -368,7 +368,7 @@ void add_monte_carlo_campaign(const CampaignResults& campaign, ReportWriter& wri
     const char* unit;
   } kinds[] = {{"position", &s.by_position, spec.max_position_error_m, 1.0, "m"},
                {"velocity", &s.by_velocity, spec.max_velocity_error_mps, 1.0, "m/s"},
-               {"attitude", &s.by_attitude, spec.max_attitude_error_rad, kRadToDeg, "deg"},
+               {"attitude", &s.by_attitude, spec.max_attitude_error_rad, math::kDegreesPerRadian, "deg"},
                {"combined", &s.by_combined, 1.0, 1.0, "fraction"}};
   int id = 0;
   for (const auto& k : kinds) {
@@ -413,7 +413,7 @@ void add_monte_carlo_campaign(const CampaignResults& campaign, ReportWriter& wri
   CsvTable scatter({"success", "position_error_m", "velocity_error_mps", "attitude_error_deg"});
   for (const simulation::MonteCarloRun& r : file.runs) {
     scatter.add_row({r.success ? 1 : 0, r.position_error_m.norm(), r.velocity_error_mps.norm(),
-                     r.attitude_error_rad.norm() * kRadToDeg});
+                     r.attitude_error_rad.norm() * math::kDegreesPerRadian});
   }
   writer.write_csv(stem + "_runs.csv", scatter);
   FigureSpec sc;

@@ -13,12 +13,11 @@
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 std::string format(const char* fmt, double v) {
   char buffer[64];
@@ -269,11 +268,11 @@ const NumberColumn kNumberColumns[] = {
     {"max_position_error_after_transient_m", false, true,
      [](const CompareRow& r) { return r.summary.max_position_error_after_transient_m; },
      [](CompareRow& r, double v) { r.summary.max_position_error_after_transient_m = v; }},
-    {"max_attitude_error_deg", false, true, [](const CompareRow& r) { return r.summary.max_attitude_error_rad * kRadToDeg; },
-     [](CompareRow& r, double v) { r.summary.max_attitude_error_rad = v / kRadToDeg; }},
+    {"max_attitude_error_deg", false, true, [](const CompareRow& r) { return r.summary.max_attitude_error_rad * math::kDegreesPerRadian; },
+     [](CompareRow& r, double v) { r.summary.max_attitude_error_rad = v / math::kDegreesPerRadian; }},
     {"max_attitude_error_after_transient_deg", false, true,
-     [](const CompareRow& r) { return r.summary.max_attitude_error_after_transient_rad * kRadToDeg; },
-     [](CompareRow& r, double v) { r.summary.max_attitude_error_after_transient_rad = v / kRadToDeg; }},
+     [](const CompareRow& r) { return r.summary.max_attitude_error_after_transient_rad * math::kDegreesPerRadian; },
+     [](CompareRow& r, double v) { r.summary.max_attitude_error_after_transient_rad = v / math::kDegreesPerRadian; }},
     {"peak_angular_rate_radps", false, true, [](const CompareRow& r) { return r.summary.peak_angular_rate_radps; },
      [](CompareRow& r, double v) { r.summary.peak_angular_rate_radps = v; }},
     {"peak_angular_acceleration_radps2", false, true,
@@ -384,7 +383,7 @@ std::string comparison_markdown(const std::vector<CompareRow>& rows) {
     }
     os << format("%.3g", s.rms_position_error_m) << " | " << format("%.3g", s.max_position_error_m) << " | "
        << format("%.3g", s.rms_position_error_after_transient_m) << " | "
-       << format("%.3g", s.max_attitude_error_after_transient_rad * kRadToDeg) << " | "
+       << format("%.3g", s.max_attitude_error_after_transient_rad * math::kDegreesPerRadian) << " | "
        << format("%.3g", s.peak_angular_rate_radps) << " | " << format("%.3g", s.peak_angular_acceleration_radps2)
        << " | " << format("%.3g", s.peak_moment_Nm) << " | " << format("%.3g", s.peak_thrust_N) << " | "
        << format("%.3g", s.thrust_saturated_s) << " / " << format("%.3g", s.moment_saturated_s) << " | "

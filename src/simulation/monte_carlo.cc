@@ -12,13 +12,11 @@
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/yaml_reader.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose output is fixed by the algorithm,
 /// not by the standard library, so the draws are the same with any compiler.
@@ -35,7 +33,7 @@ class SplitMix64 {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// A vector of uniformly random direction and a magnitude uniform in [0, max].
   Eigen::Vector3d ball_vector(double max) {
-    const double z = uniform(-1.0, 1.0), phi = uniform(0.0, 2.0 * kPi), magnitude = max * uniform();
+    const double z = uniform(-1.0, 1.0), phi = uniform(0.0, 2.0 * math::kPi), magnitude = max * uniform();
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
     return magnitude * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
   }
@@ -446,7 +444,7 @@ std::string summary_markdown(const MonteCarloSummary& s) {
   };
   if (s.max_position_error_m > 0) table("initial position error", s.by_position, 1.0, "m");
   if (s.max_velocity_error_mps > 0) table("initial velocity error", s.by_velocity, 1.0, "m/s");
-  if (s.max_attitude_error_rad > 0) table("initial attitude error", s.by_attitude, kRadToDeg, "deg");
+  if (s.max_attitude_error_rad > 0) table("initial attitude error", s.by_attitude, math::kDegreesPerRadian, "deg");
   table("largest normalised initial error", s.by_combined, 1.0, "fraction of the maximum");
   return os.str();
 }

@@ -12,6 +12,7 @@
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/yaml_reader.h"
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
 
@@ -19,8 +20,6 @@ namespace yaml = io::yaml;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 constexpr double kSpeedOfSound_mps = 340.0;  ///< at sea level, 15 deg C (rounded)
 /// The largest initial position offset read before the aircraft is known [m]: the loss distance of a
 /// 20 m span (50 spans); run_scenario checks the offset again against the aircraft's own bound.
@@ -50,7 +49,7 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
     if (!(end >= 8.0)) probe.required("end_s").fail("must be >= 8 (hover from 8 s on)");
     return control::hover_to_hover_trajectory(yaml::vector3(probe.required("from_m")),
                                               yaml::vector3(probe.required("to_m")),
-                                              yaml::finite_or(probe, "beta_deg", 0.0) * kDegToRad, end);
+                                              yaml::finite_or(probe, "beta_deg", 0.0) * math::kRadiansPerDegree, end);
   }
   if (type == "four_point_hover") {
     probe.restrict_to({"type", "first_m", "side_m", "transition_s"}, "a four-point hover");
@@ -65,7 +64,7 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
       const yaml::Map m(w, {"p_m", "beta_deg", "hold_s", "transition_s"});
       control::Waypoint p;
       p.p_I_m = yaml::vector3(m.required("p_m"));
-      p.beta_rad = yaml::finite_or(m, "beta_deg", 0.0) * kDegToRad;
+      p.beta_rad = yaml::finite_or(m, "beta_deg", 0.0) * math::kRadiansPerDegree;
       p.hold_s = yaml::finite_or(m, "hold_s", 0.0);
       if (!(p.hold_s >= 0.0)) m.required("hold_s").fail("must be >= 0");
       p.transition_s = yaml::optional_positive(m, "transition_s").value_or(control::Waypoint{}.transition_s);
@@ -110,7 +109,7 @@ void read_noise(const yaml::Field& field, EstimatorNoise& n) {
   };
   n.position_m = non_negative("position_m", 0.0);
   n.velocity_mps = non_negative("velocity_mps", 0.0);
-  n.attitude_rad = non_negative("attitude_deg", 0.0) * kDegToRad;
+  n.attitude_rad = non_negative("attitude_deg", 0.0) * math::kRadiansPerDegree;
   n.rate_radps = non_negative("rate_radps", 0.0);
   if (const auto s = m.optional("seed")) n.seed = static_cast<unsigned>(yaml::integer(*s, 0, 2147483647));
 }
@@ -172,8 +171,8 @@ void read_simulation(const yaml::Field& field, Scenario& s) {
     }
   }
   if (const auto f = m.optional("initial_attitude_deg")) {
-    s.options.initial_attitude_offset_B_rad = yaml::vector3(*f) * kDegToRad;
-    if (!(s.options.initial_attitude_offset_B_rad.norm() <= kPi)) f->fail("must be a rotation of at most 180 deg");
+    s.options.initial_attitude_offset_B_rad = yaml::vector3(*f) * math::kRadiansPerDegree;
+    if (!(s.options.initial_attitude_offset_B_rad.norm() <= math::kPi)) f->fail("must be a rotation of at most 180 deg");
   }
   auto flag = [&](const char* key, bool fallback) {
     const auto f = m.optional(key);
@@ -327,12 +326,12 @@ void write_row(std::ostream& os, const StepRecord& r, bool measured) {
   row.set(C::ref_vx_mps, r.reference.p_I[1].x());
   row.set(C::ref_vy_mps, r.reference.p_I[1].y());
   row.set(C::ref_vz_mps, r.reference.p_I[1].z());
-  row.set(C::ref_beta_deg, r.reference.beta_rad[0] / kDegToRad);
+  row.set(C::ref_beta_deg, r.reference.beta_rad[0] / math::kRadiansPerDegree);
   row.set(C::err_x_m, e.x());
   row.set(C::err_y_m, e.y());
   row.set(C::err_z_m, e.z());
   row.set(C::err_m, e.norm());
-  row.set(C::att_err_deg, r.control.attitude_error_rad.norm() / kDegToRad);
+  row.set(C::att_err_deg, r.control.attitude_error_rad.norm() / math::kRadiansPerDegree);
   row.set(C::qd_w, qd.w());
   row.set(C::qd_x, qd.x());
   row.set(C::qd_y, qd.y());
@@ -416,7 +415,7 @@ Outcome classify(const RunSummary& s) {
     case Termination::kCompleted: break;
   }
   const bool tracked = s.rms_position_error_after_transient_m <= OutcomeThresholds::get(s.thresholds.tracked_rms_position_m) &&
-                       s.max_attitude_error_after_transient_rad * (180.0 / 3.14159265358979323846) <=
+                       s.max_attitude_error_after_transient_rad * (180.0 / math::kPi) <=
                            OutcomeThresholds::get(s.thresholds.tracked_max_attitude_deg);
   return tracked ? Outcome::kTracked : Outcome::kDegraded;
 }

@@ -13,13 +13,12 @@
 #include "aerobat/io/files.h"
 #include "aerobat/io/data_dir.h"
 #include "aerobat/io/yaml_reader.h"
+#include "aerobat/math/scalar.h"
 #include "aerobat/simulation/log_reader.h"
 
 namespace aerobat::viz {
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 using simulation::LogColumn;
 
@@ -90,7 +89,7 @@ std::vector<double> outline_spans_m(const geometry::Surface& surface) {
     constexpr int kPoints = 41;
     const double lo = surface.span_min_m(), hi = surface.span_max_m();
     for (int i = 0; i < kPoints; ++i) {
-      s_m.push_back(lo + 0.5 * (hi - lo) * (1.0 - std::cos(3.14159265358979323846 * i / (kPoints - 1))));
+      s_m.push_back(lo + 0.5 * (hi - lo) * (1.0 - std::cos(math::kPi * i / (kPoints - 1))));
     }
   } else {
     for (const geometry::Station& st : surface.stations) s_m.push_back(st.span_m);
@@ -287,7 +286,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
       const std::size_t lo = i >= frames.stride ? i - frames.stride : 0, hi = std::min(n - 1, i + frames.stride);
       a_a.add(Eigen::Vector3d((v_I_mps(hi) - v_I_mps(lo)) / (t_s[hi] - t_s[lo])));
       ref_a.add(Eigen::Vector3d(x(LogColumn::ref_x_m), x(LogColumn::ref_y_m), x(LogColumn::ref_z_m)));
-      beta_a.add(x(LogColumn::ref_beta_deg) * kDegToRad);
+      beta_a.add(x(LogColumn::ref_beta_deg) * math::kRadiansPerDegree);
       const Eigen::Quaterniond qd_IB =
           Eigen::Quaterniond(x(LogColumn::qd_w), x(LogColumn::qd_x), x(LogColumn::qd_y), x(LogColumn::qd_z)).normalized();
       qd_a.add(qd_IB.w());

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/math/scalar.h"
 #include "aerobat/simulation/parallel.h"
 #include "aerobat/simulation/scenario.h"
 
@@ -21,7 +22,7 @@ namespace aerobat::simulation {
 /// The settings of the named options: the actuator limits of "saturation" and the sensor noise of "noise".
 struct CompareSettings {
   Eigen::Vector3d max_moment_B_Nm = Eigen::Vector3d::Constant(0.1);  ///< per-axis moment limit [N m]
-  EstimatorNoise noise{0.01, 0.05, 0.5 * 3.14159265358979323846 / 180.0, 0.02, 1};
+  EstimatorNoise noise{0.01, 0.05, 0.5 * math::kPi / 180.0, 0.02, 1};
 };
 
 /// One option of a comparison: what is changed from the scenario as written.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/math/scalar.h"
 #include "aerobat/simulation/parallel.h"
 #include "aerobat/simulation/scenario.h"
 
@@ -21,11 +22,11 @@ struct MonteCarloSpec {
   std::uint64_t seed = 1;
   double max_position_error_m = 0.5;
   double max_velocity_error_mps = 0.5;
-  double max_attitude_error_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  double max_attitude_error_rad = 20.0 * math::kPi / 180.0;
   double k_fraction = 0.10;        ///< each of k_h, k_hp, k_v, k_vp
   double mass_fraction = 0.05;
   double inertia_fraction = 0.10;  ///< one scale for the whole tensor (keeps it physical)
-  EstimatorNoise noise{0.01, 0.05, 0.5 * 3.14159265358979323846 / 180.0, 0.02, 1};
+  EstimatorNoise noise{0.01, 0.05, 0.5 * math::kPi / 180.0, 0.02, 1};
   /// A run succeeds when it does not diverge and its position error stays below this after the
   /// scenario's transient_s.
   double success_position_error_m = 0.5;
