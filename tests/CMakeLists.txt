@@ -1,8 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB AEROBAT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# Laid out like src/: tests/<stage>/<topic>_test.cc, the shared support headers in tests/ itself.
+file(GLOB_RECURSE AEROBAT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER AEROBAT_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*")
 add_executable(aerobat_tests ${AEROBAT_TEST_SOURCES})
+target_include_directories(aerobat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aerobat_tests PRIVATE aerobat aerobat_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(aerobat_tests PRIVATE
   AEROBAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -332,7 +332,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
     // block's weight rho'(s_j) (the loss's slope at the block's squared norm s_j), so the chi-square is
     // sum_j rho'(s_j) s_j / dof = sum_j min(s_j, a sqrt(s_j)) / dof (a: the Huber scale), not the
     // robustified cost 2 final_cost / dof: that one inflated the standard errors by about 1.4 on a log
-    // with exactly the stated noise (tests/identification_test.cc, the two-sided coverage test).
+    // with exactly the stated noise (tests/identification/identification_test.cc, the two-sided coverage test).
     double weighted_squares = 0.0;
     std::vector<ceres::ResidualBlockId> residual_blocks;
     problem.GetResidualBlocks(&residual_blocks);

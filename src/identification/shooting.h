@@ -1,6 +1,6 @@
 // The output error's model and multiple-shooting intervals (docs/identification.md, section 4): the
 // templated right-hand side, the simulator's RK4 step and the residuals of one interval, shared by
-// identify.cc and the tests of the interval's hand-assembled Jacobian (tests/identification_jacobian_test.cc).
+// identify.cc and the tests of the interval's hand-assembled Jacobian (tests/identification/identification_jacobian_test.cc).
 // Internal to the library: not installed, not part of its interface.
 #pragma once
 
@@ -424,7 +424,7 @@ struct TranslationalInterval {
 ///    Jet pass of the continuity alone, at the integrated state.
 /// The values are the same arithmetic as the functor's in doubles, so the residuals are bit-identical
 /// to DynamicAutoDiffCostFunction's and the Jacobians agree to rounding
-/// (tests/identification_jacobian_test.cc).
+/// (tests/identification/identification_jacobian_test.cc).
 template <typename Interval, int kThetaSize>
 class IntervalCost final : public ceres::CostFunction {
   static_assert(kThetaSize >= 4 && kThetaSize <= 8, "the model has 4 to 8 parameters");

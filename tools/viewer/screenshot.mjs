@@ -3,7 +3,7 @@
 // screenshot and prints what the page reports, as one JSON line:
 //   {"frames":N,"t":12.5,"q_IB":[w,x,y,z],"load_ms":...,"page_load_ms":...,"canvas":{"pixels":...,
 //    "non_background":...,"colours":...},"screenshot":"out.png"}
-// Used by the CTest test (tests/viewer_test.cc) and to make docs/images/*.png (docs/viewer.md).
+// Used by the CTest test (tests/viz/viewer_test.cc) and to make docs/images/*.png (docs/viewer.md).
 //
 //   node tools/viewer/screenshot.mjs PAGE.html --t 12.5 --out shot.png [--camera follow|fixed]
 //        [--width 1280 --height 800] [--chromium /usr/bin/chromium] [--timeout-s 60]

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "aerobat/control/force_model.h"
-#include "../src/identification/shooting.h"
+#include "../../src/identification/shooting.h"
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/simple_force.h"
 

@@ -11,7 +11,7 @@
 #include "aerobat/io/files.h"
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/monte_carlo.h"
-#include "../src/cli/progress.h"
+#include "../../src/cli/progress.h"
 #include "test_support.h"
 
 namespace aerobat::simulation {

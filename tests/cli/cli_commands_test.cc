@@ -198,7 +198,7 @@ TEST_F(CliCommand, TrimRefusesANegativeSpeedNamingTheOptionAndWritesNoFile) {
 // --- aerobat identify ------------------------------------------------------------------------------
 
 /// A 3 s helix entered from an offset on the exact simple plant at a 5 ms step (excites both plates;
-/// the log of tests/identification_test.cc), written to `file` by the library.
+/// the log of tests/identification/identification_test.cc), written to `file` by the library.
 void write_identification_log(const std::string& file) {
   std::ostringstream scenario;
   scenario << "scenario: identification\nplanform: " << source_path("planforms/nexus.yaml")

@@ -37,7 +37,7 @@ const geometry::Planform& nexus() {
   return planform;
 }
 
-/// The closed-loop helix of tests/identification_test.cc (3 s at 5 ms, offset (0.3, -0.4, 0.2)) or of
+/// The closed-loop helix of tests/identification/identification_test.cc (3 s at 5 ms, offset (0.3, -0.4, 0.2)) or of
 /// bench/identification_bench.cc (100 Hz, offset (0.3, -0.2, 0.1)).
 FlightLog helix_log(double duration_s, double dt_s, const std::string& offset) {
   std::ostringstream scenario;

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "../src/identification/shooting.h"
+#include "../../src/identification/shooting.h"
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/simulation/scenario.h"
 #include "test_support.h"
