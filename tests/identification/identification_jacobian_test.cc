@@ -13,6 +13,8 @@
 
 #include "../../src/identification/shooting.h"
 #include "aerobat/aero/coefficients.h"
+#include "aerobat/dynamics/aero_model.h"
+#include "aerobat/dynamics/vehicle.h"
 #include "aerobat/simulation/scenario.h"
 #include "test_support.h"
 
@@ -140,6 +142,42 @@ void expect_same_jacobian(const Interval& interval, int n, const std::vector<con
     ASSERT_GT(largest, 0.0) << what << ": block " << b << " has no derivative, so this compares nothing";
     for (std::size_t e = 0; e < jacobian[b].size(); ++e) worst = std::max(worst, std::abs(jacobian[b][e] - expected_jacobian[b][e]));
     EXPECT_LE(worst, kJacobianTolerance * largest) << what << ": block " << b << ", largest entry " << largest << ", worst difference " << worst;
+  }
+}
+
+TEST(OutputErrorModel, IsThePlantsSimpleModelOnTheRigidBodyToRoundingAtRandomStates) {
+  // The one rigid body (dynamics/rigid_body.h) and the one force law (dynamics/simple_force.h) as their
+  // two users assemble them: the plant's Vehicle::derivative (exact in-plane speeds, Eigen's double
+  // quaternion product) and the output error's derivative_split (floored speeds), at the same thrust,
+  // moment and constants, with the static wake and the rotor's angular momentum in both.
+  const Model m = nexus_model(false, false);
+  const aero::SimpleModelConstants k = aero::compute_constants(nexus()).simple;
+  const dynamics::Vehicle plant(nexus(), std::make_shared<dynamics::SimpleModel>(k));
+  const double theta[8] = {k.k_h_kg_m, k.k_hp_kg_m, k.k_v_kg_m, k.k_vp_kg_m, 1.0, 0.0, 0.0, 0.0};
+  /// Sums of a few products of order 10 (m/s^2, rad/s^2) computed in two orders: a few ulps.
+  constexpr double kSameEquations = 1e-12;
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t row = 0; row < helix_log().size(); row += 10) {
+    const std::array<double, 13> x = perturbed_state(helix_log().state[row], rng);
+    const double thrust = 1.5 * (1.0 + u(rng));
+    const Eigen::Vector3d moment(0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng));
+    const double qw[7] = {x[3], x[4], x[5], x[6], x[10], x[11], x[12]};
+    const double pv[6] = {x[0], x[1], x[2], x[7], x[8], x[9]};
+    double dqw[7], dpv[6];
+    derivative_split(m, qw, pv, theta, thrust, moment, dqw, dpv, [](double a) { return a; });
+    dynamics::RigidBodyState s;
+    s.p_I_m = Eigen::Vector3d(x[0], x[1], x[2]);
+    s.q_IB = Eigen::Quaterniond(x[3], x[4], x[5], x[6]);
+    s.v_B_mps = Eigen::Vector3d(x[7], x[8], x[9]);
+    s.w_B_radps = Eigen::Vector3d(x[10], x[11], x[12]);
+    const dynamics::StateDerivative d = plant.derivative(s, dynamics::Inputs{thrust, moment});
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(dpv[i], d.p_dot_I_mps[i], kSameEquations * (1 + std::abs(d.p_dot_I_mps[i]))) << "p' " << i;
+      EXPECT_NEAR(dpv[3 + i], d.v_dot_B_mps2[i], kSameEquations * (1 + std::abs(d.v_dot_B_mps2[i]))) << "v' " << i;
+      EXPECT_NEAR(dqw[4 + i], d.w_dot_B_radps2[i], kSameEquations * (1 + std::abs(d.w_dot_B_radps2[i]))) << "w' " << i;
+    }
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(dqw[i], d.q_dot[i], kSameEquations) << "q' " << i;
   }
 }
 
