@@ -88,10 +88,10 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   cmd->add_option("scenarios", a.scenarios, "scenario files (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--lookup", a.lookups, "look-up rules, comma-separated (default: each scenario's own)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"coordinated", "beta_coordinated"}));
+      ->check(CLI::IsMember(control::lookup_rule_names()));
   cmd->add_option("--plant", a.plants, "plants, comma-separated")
       ->delimiter(',')
-      ->check(CLI::IsMember({"simple", "finite_section", "finite_section_no_omega", "finite_section_no_wake"}))
+      ->check(CLI::IsMember(io::names_of(simulation::plant_names())))
       ->capture_default_str();
   cmd->add_option("--option", a.options, "options, comma-separated: nominal, saturation, noise")
       ->delimiter(',')
@@ -101,7 +101,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
                   "moment premises, comma-separated: net (the thesis's: the surfaces cancel the airframe's moment), "
                   "airframe_unmodelled (default: each scenario's own)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"net", "airframe_unmodelled"}));
+      ->check(CLI::IsMember(io::names_of(dynamics::moment_premise_names())));
   cmd->add_option("--max-moment-Nm", a.max_moment_Nm, "saturation: limit of each body-moment component [N m]")
       ->capture_default_str();
   cmd->add_option("--inertia-scale", a.inertia_scale, "aircraft variants: inertia tensor multipliers, comma-separated")
@@ -226,7 +226,7 @@ void add_critical_rate_command(CLI::App& app, CriticalRateArgs& a) {
       ->capture_default_str();
   cmd->add_option("--moment", a.moments, "moment premises, comma-separated: net, airframe_unmodelled")
       ->delimiter(',')
-      ->check(CLI::IsMember({"net", "airframe_unmodelled"}))
+      ->check(CLI::IsMember(io::names_of(dynamics::moment_premise_names())))
       ->capture_default_str();
   cmd->add_option("--mask", a.masks, "strips whose w x p term eps scales: in_wash, out_of_wash, both")
       ->delimiter(',')
@@ -347,8 +347,8 @@ void add_montecarlo_command(CLI::App& app, MonteCarloArgs& a) {
       ->capture_default_str();
   cmd->add_option("--duration-s", a.duration_s, "fly for this long instead of the scenario's duration [s]");
   cmd->add_option("--plant", a.plant, "override the plant")
-      ->check(CLI::IsMember({"simple", "finite_section", "finite_section_no_omega", "finite_section_no_wake"}));
-  cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember({"coordinated", "beta_coordinated"}));
+      ->check(CLI::IsMember(io::names_of(simulation::plant_names())));
+  cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember(control::lookup_rule_names()));
   cmd->add_option("--threads", a.threads, "threads (0: one per core)")->capture_default_str()->check(CLI::Range(0u, kMaxThreads));
   cmd->add_option("-o,--output", a.output, "runs file (CSV, one row per run)")->required();
   cmd->add_option("--summary", a.summary, "also write the summary (Markdown) here");

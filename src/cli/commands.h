@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/io/names.h"
+#include "aerobat/simulation/scenario.h"
+
 namespace aerobat::cli {
 
 /// The most threads a campaign may ask for: far beyond any machine aerobat runs on, so a larger value
@@ -113,8 +116,7 @@ struct NoiseArgs {
 };
 
 struct CompareArgs {
-  std::vector<std::string> scenarios, lookups, plants{"simple", "finite_section", "finite_section_no_omega",
-                                                       "finite_section_no_wake"};
+  std::vector<std::string> scenarios, lookups, plants = io::names_of(simulation::plant_names());
   std::vector<std::string> options{"nominal", "saturation", "noise"};
   std::vector<std::string> moments;  ///< empty: each scenario's own premise
   /// The fidelity campaigns' dimensions (simulation::VariantGrid); empty: each scenario's own value.

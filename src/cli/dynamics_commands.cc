@@ -30,12 +30,12 @@ void add_model_options(CLI::App& cmd, ModelArgs& a) {
   cmd.add_option("--coefficients", a.coefficients,
                  "coefficients file from 'aerobat fit' (default: fit the planform in memory)");
   cmd.add_option("--wake", a.wake, "propeller wake: static (thesis eq. 2.13) or momentum (free-stream corrected)")
-      ->check(CLI::IsMember({"static", "momentum"}))
+      ->check(CLI::IsMember(io::names_of(dynamics::wake_model_names())))
       ->capture_default_str();
   cmd.add_option("--slipstream", a.slipstream,
                  "finite-section plant's wake on the strips: thesis_cylinder (far-wake speed, disc radius) or "
                  "momentum (developing, contracting jet)")
-      ->check(CLI::IsMember({"thesis_cylinder", "momentum"}))
+      ->check(CLI::IsMember(io::names_of(dynamics::slipstream_names())))
       ->capture_default_str();
   cmd.add_option("-o,--output", a.output, "output CSV file (default: standard output)");
 }
@@ -62,7 +62,7 @@ Models load_models(const ModelArgs& a) {
     m.source = a.coefficients;
   }
   dynamics::resolve_mass_study(m.planform, m.constants);  // a study moves the CG (balance.h)
-  m.options.wake = a.wake == "momentum" ? dynamics::WakeModel::kMomentum : dynamics::WakeModel::kStatic;
+  m.options.wake = io::parse_name(dynamics::wake_model_names(), a.wake, "--wake", "wake model");
   m.slipstream = dynamics::parse_slipstream(a.slipstream, "--slipstream");
   return m;
 }

@@ -32,7 +32,7 @@ void add_lifting_line_options(CLI::App& cmd, LiftingLineArgs& a) {
   cmd.add_option("--lifting-line", a.lifting_line,
                  "newton solver: merged (one chord per plate, the thesis's) or multi_surface (one lifting line "
                  "per surface, mutual induction; default: the planform's)")
-      ->check(CLI::IsMember({"merged", "multi_surface"}));
+      ->check(CLI::IsMember(io::names_of(geometry::lifting_line_names())));
   cmd.add_option("-n,--n-stations", a.stations, "span-wise stations per plate (default: the planform's)")
       ->check(CLI::Range(8, 2000));
   cmd.add_option("--fourier-terms", a.fourier_terms, "thesis solver: Fourier terms N (default: the planform's)")
@@ -56,8 +56,9 @@ Prepared prepare(const LiftingLineArgs& a) {
   if (a.section_law == "linear") p.request.section_law = geometry::SectionLawKind::kLinear;
   if (a.section_law == "flat_plate") p.request.section_law = geometry::SectionLawKind::kFlatPlate;
   p.request.lifting_line = settings.lifting_line;
-  if (a.lifting_line == "merged") p.request.lifting_line = geometry::LiftingLineKind::kMerged;
-  if (a.lifting_line == "multi_surface") p.request.lifting_line = geometry::LiftingLineKind::kMultiSurface;
+  if (!a.lifting_line.empty()) {
+    p.request.lifting_line = io::parse_name(geometry::lifting_line_names(), a.lifting_line, "--lifting-line", "lifting line");
+  }
   if (p.request.solver == aero::SolverKind::kThesis && p.request.lifting_line != geometry::LiftingLineKind::kMerged) {
     throw InputError("", 0, "--lifting-line", "the thesis solver (algorithm A.1) has only the merged lifting line",
                      geometry::to_string(p.request.lifting_line));

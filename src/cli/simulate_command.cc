@@ -16,8 +16,8 @@ void add_simulate_command(CLI::App& app, SimulateArgs& a) {
   cmd->add_option("scenario", a.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("-o,--output", a.output, "log CSV (default: <scenario name>.csv in the current directory)");
   cmd->add_option("--plant", a.plant, "override the plant")
-      ->check(CLI::IsMember({"simple", "finite_section", "finite_section_no_omega", "finite_section_no_wake"}));
-  cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember({"coordinated", "beta_coordinated"}));
+      ->check(CLI::IsMember(io::names_of(simulation::plant_names())));
+  cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember(control::lookup_rule_names()));
   cmd->add_flag("--no-log", a.no_log, "summarise only, write no log");
 }
 

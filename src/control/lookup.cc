@@ -504,6 +504,11 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
   return out;
 }
 
+const std::vector<std::string>& lookup_rule_names() {
+  static const std::vector<std::string> names = {"coordinated", "beta_coordinated"};
+  return names;
+}
+
 std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps) {
   if (name == "coordinated") return std::make_unique<CoordinatedLookup>(identity_frame_below_mps);
   if (identity_frame_below_mps != 0.0) {
@@ -511,7 +516,9 @@ std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double ide
                      name);
   }
   if (name == "beta_coordinated") return std::make_unique<BetaCoordinatedLookup>();
-  throw InputError("", 0, "lookup", "unknown look-up rule; allowed: coordinated, beta_coordinated", name);
+  std::string allowed;
+  for (const std::string& rule : lookup_rule_names()) allowed += (allowed.empty() ? "" : ", ") + rule;
+  throw InputError("", 0, "lookup", "unknown look-up rule; allowed: " + allowed, name);
 }
 
 }  // namespace aerobat::control

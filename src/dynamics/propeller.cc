@@ -9,17 +9,23 @@
 
 namespace aerobat::dynamics {
 
-const char* to_string(WakeModel model) { return model == WakeModel::kStatic ? "static" : "momentum"; }
-
-const char* to_string(SlipstreamModel model) {
-  return model == SlipstreamModel::kThesisCylinder ? "thesis_cylinder" : "momentum";
+const io::NameTable<WakeModel>& wake_model_names() {
+  static const io::NameTable<WakeModel> table = {{"static", WakeModel::kStatic}, {"momentum", WakeModel::kMomentum}};
+  return table;
 }
 
+const char* to_string(WakeModel model) { return io::name_of(wake_model_names(), model).c_str(); }
+
+const io::NameTable<SlipstreamModel>& slipstream_names() {
+  static const io::NameTable<SlipstreamModel> table = {{"thesis_cylinder", SlipstreamModel::kThesisCylinder},
+                                                       {"momentum", SlipstreamModel::kMomentum}};
+  return table;
+}
+
+const char* to_string(SlipstreamModel model) { return io::name_of(slipstream_names(), model).c_str(); }
+
 SlipstreamModel parse_slipstream(const std::string& name, const std::string& field) {
-  for (SlipstreamModel m : {SlipstreamModel::kThesisCylinder, SlipstreamModel::kMomentum}) {
-    if (name == to_string(m)) return m;
-  }
-  throw InputError("", 0, field, "unknown slipstream (known: thesis_cylinder, momentum)", name);
+  return io::parse_name(slipstream_names(), name, field, "slipstream");
 }
 
 JetSection momentum_jet(double R, double V, double far_wake_increment_mps, double x) {

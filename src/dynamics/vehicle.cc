@@ -20,9 +20,13 @@ void require_finite(const Eigen::Vector3d& v, const char* field) {
 
 }  // namespace
 
-const char* to_string(MomentPremise premise) {
-  return premise == MomentPremise::kNet ? "net" : "airframe_unmodelled";
+const io::NameTable<MomentPremise>& moment_premise_names() {
+  static const io::NameTable<MomentPremise> table = {{"net", MomentPremise::kNet},
+                                                     {"airframe_unmodelled", MomentPremise::kAirframeUnmodelled}};
+  return table;
 }
+
+const char* to_string(MomentPremise premise) { return io::name_of(moment_premise_names(), premise).c_str(); }
 
 bool RigidBodyState::valid() const {
   return p_I_m.allFinite() && q_IB.coeffs().allFinite() && v_B_mps.allFinite() && w_B_radps.allFinite() &&

@@ -138,7 +138,13 @@ const char* to_string(SectionLawKind kind) {
   return kind == SectionLawKind::kFlatPlate ? "flat_plate" : "linear";
 }
 
-const char* to_string(LiftingLineKind kind) { return kind == LiftingLineKind::kMerged ? "merged" : "multi_surface"; }
+const io::NameTable<LiftingLineKind>& lifting_line_names() {
+  static const io::NameTable<LiftingLineKind> table = {{"merged", LiftingLineKind::kMerged},
+                                                       {"multi_surface", LiftingLineKind::kMultiSurface}};
+  return table;
+}
+
+const char* to_string(LiftingLineKind kind) { return io::name_of(lifting_line_names(), kind).c_str(); }
 
 // --- Surface -------------------------------------------------------------------------------------
 

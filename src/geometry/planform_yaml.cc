@@ -386,9 +386,7 @@ SolverSettings read_solver(const Field& field) {
         *law, {{"flat_plate", SectionLawKind::kFlatPlate}, {"linear", SectionLawKind::kLinear}}, "section law");
   }
   if (const auto kind = map.optional("lifting_line")) {
-    solver.lifting_line = choice<LiftingLineKind>(
-        *kind, {{"merged", LiftingLineKind::kMerged}, {"multi_surface", LiftingLineKind::kMultiSurface}},
-        "lifting line");
+    solver.lifting_line = choice<LiftingLineKind>(*kind, lifting_line_names(), "lifting line");
   }
   return solver;
 }

@@ -12,8 +12,10 @@
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/io/names.h"
 #include "aerobat/math/scalar.h"
 #include "aerobat/simulation/monte_carlo.h"
+#include "aerobat/simulation/scenario.h"
 #include "aerobat/viz/replay.h"
 
 namespace aerobat::report {
@@ -93,8 +95,7 @@ Series run_series(const std::string& csv, const std::string& x, const std::strin
   return s;
 }
 
-const std::vector<std::string> kPlantOrder = {"simple", "finite_section", "finite_section_no_omega",
-                                              "finite_section_no_wake"};
+const std::vector<std::string> kPlantOrder = io::names_of(simulation::plant_names());
 
 void add_fidelity_tables(const std::vector<simulation::CompareRow>& metrics, ReportWriter& writer) {
   // Headline: RMS position error (or the divergence time) per plant, for each option.

@@ -206,30 +206,22 @@ void check_step_count(const ClosedLoopOptions& o, const std::string& source, con
   }
 }
 
-const char* to_string(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::kSimple: return "simple";
-    case PlantKind::kFiniteSection: return "finite_section";
-    case PlantKind::kFiniteSectionNoOmega: return "finite_section_no_omega";
-    case PlantKind::kFiniteSectionNoWake: return "finite_section_no_wake";
-  }
-  return "unknown";
+const io::NameTable<PlantKind>& plant_names() {
+  static const io::NameTable<PlantKind> table = {{"simple", PlantKind::kSimple},
+                                                 {"finite_section", PlantKind::kFiniteSection},
+                                                 {"finite_section_no_omega", PlantKind::kFiniteSectionNoOmega},
+                                                 {"finite_section_no_wake", PlantKind::kFiniteSectionNoWake}};
+  return table;
 }
 
+const char* to_string(PlantKind kind) { return io::name_of(plant_names(), kind).c_str(); }
+
 PlantKind parse_plant(const std::string& name, const std::string& field) {
-  for (PlantKind p : {PlantKind::kSimple, PlantKind::kFiniteSection, PlantKind::kFiniteSectionNoOmega,
-                      PlantKind::kFiniteSectionNoWake}) {
-    if (name == to_string(p)) return p;
-  }
-  throw InputError("", 0, field,
-                   "unknown plant (known: simple, finite_section, finite_section_no_omega, finite_section_no_wake)", name);
+  return io::parse_name(plant_names(), name, field, "plant");
 }
 
 dynamics::MomentPremise parse_moment_premise(const std::string& name, const std::string& field) {
-  for (dynamics::MomentPremise m : {dynamics::MomentPremise::kNet, dynamics::MomentPremise::kAirframeUnmodelled}) {
-    if (name == dynamics::to_string(m)) return m;
-  }
-  throw InputError("", 0, field, "unknown moment premise (known: net, airframe_unmodelled)", name);
+  return io::parse_name(dynamics::moment_premise_names(), name, field, "moment premise");
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
@@ -243,31 +235,21 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   s.planform_path = resolve(source, yaml::name(m.required("planform")));
   if (const auto c = m.optional("coefficients")) s.coefficients_path = resolve(source, yaml::name(*c));
   if (const auto p = m.optional("plant")) {
-    s.plant = yaml::choice<PlantKind>(*p,
-                                      {{"simple", PlantKind::kSimple},
-                                       {"finite_section", PlantKind::kFiniteSection},
-                                       {"finite_section_no_omega", PlantKind::kFiniteSectionNoOmega},
-                                       {"finite_section_no_wake", PlantKind::kFiniteSectionNoWake}},
-                                      "plant");
+    s.plant = yaml::choice<PlantKind>(*p, plant_names(), "plant");
   }
   if (const auto k = m.optional("lifting_line")) {
-    s.lifting_line = yaml::choice<geometry::LiftingLineKind>(
-        *k, {{"merged", geometry::LiftingLineKind::kMerged}, {"multi_surface", geometry::LiftingLineKind::kMultiSurface}},
-        "lifting line");
+    s.lifting_line = yaml::choice<geometry::LiftingLineKind>(*k, geometry::lifting_line_names(), "lifting line");
   }
   if (const auto k = m.optional("slipstream")) {
-    s.slipstream = yaml::choice<dynamics::SlipstreamModel>(
-        *k, {{"thesis_cylinder", dynamics::SlipstreamModel::kThesisCylinder}, {"momentum", dynamics::SlipstreamModel::kMomentum}},
-        "slipstream");
+    s.slipstream = yaml::choice<dynamics::SlipstreamModel>(*k, dynamics::slipstream_names(), "slipstream");
   }
   if (const auto l = m.optional("lookup")) {
-    s.lookup = yaml::choice<std::string>(*l, {{"coordinated", "coordinated"}, {"beta_coordinated", "beta_coordinated"}},
-                                         "look-up rule");
+    io::NameTable<std::string> rules;
+    for (const std::string& rule : control::lookup_rule_names()) rules.push_back({rule, rule});
+    s.lookup = yaml::choice<std::string>(*l, rules, "look-up rule");
   }
   if (const auto p = m.optional("moment")) {
-    s.moment = yaml::choice<dynamics::MomentPremise>(
-        *p, {{"net", dynamics::MomentPremise::kNet}, {"airframe_unmodelled", dynamics::MomentPremise::kAirframeUnmodelled}},
-        "moment premise");
+    s.moment = yaml::choice<dynamics::MomentPremise>(*p, dynamics::moment_premise_names(), "moment premise");
   }
   if (const auto f = m.optional("rate_factor_in_wash")) s.rate_factor_in_wash = unit_interval(*f);
   if (const auto f = m.optional("rate_factor_out_of_wash")) s.rate_factor_out_of_wash = unit_interval(*f);

@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "aerobat/control/force_model.h"
 
@@ -96,7 +97,10 @@ class BetaCoordinatedLookup final : public LookupRule {
   bool has_guess_ = false;
 };
 
-/// "coordinated" or "beta_coordinated"; @throws InputError otherwise. `identity_frame_below_mps` is the
+/// The look-up rules' names, as make_lookup_rule takes them and each rule's name() returns them.
+const std::vector<std::string>& lookup_rule_names();
+
+/// One of lookup_rule_names(); @throws InputError otherwise. `identity_frame_below_mps` is the
 /// coordinated rule's option (CoordinatedLookup); it must be 0 for the other rules.
 std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps = 0.0);
 

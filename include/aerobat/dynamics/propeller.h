@@ -6,6 +6,7 @@
 #include <string>
 
 #include "aerobat/geometry/planform.h"
+#include "aerobat/io/names.h"
 
 namespace aerobat::dynamics {
 
@@ -14,13 +15,16 @@ enum class WakeModel {
   kMomentum,  ///< v_p = -v_x + sqrt(v_x^2 + 2 T / (rho A)) for v_x > 0 (far-wake increment), static form otherwise
 };
 const char* to_string(WakeModel model);
+/// The wake models' names: "static", "momentum".
+const io::NameTable<WakeModel>& wake_model_names();
 
 /// How the finite-section plant places the propeller's wake on its strips (aero_model.h).
 enum class SlipstreamModel {
   kThesisCylinder,  ///< thesis sec. 2.3: a cylinder of the disc's radius at the far-wake increment everywhere behind
   kMomentum,        ///< momentum_jet below: developing speed, contracting radius
 };
-/// "thesis_cylinder" or "momentum".
+/// The slipstream models' names: "thesis_cylinder", "momentum".
+const io::NameTable<SlipstreamModel>& slipstream_names();
 const char* to_string(SlipstreamModel model);
 /// The model named as to_string names it. @throws InputError naming `field` and the name if unknown.
 SlipstreamModel parse_slipstream(const std::string& name, const std::string& field);

@@ -10,6 +10,7 @@
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/dynamics/state.h"
 #include "aerobat/geometry/planform.h"
+#include "aerobat/io/names.h"
 
 namespace aerobat::dynamics {
 
@@ -22,7 +23,8 @@ enum class MomentPremise {
   /// a test of moment authority, not of the thesis's force-model assumption.
   kAirframeUnmodelled,
 };
-/// "net" or "airframe_unmodelled".
+/// The premises' names: "net", "airframe_unmodelled".
+const io::NameTable<MomentPremise>& moment_premise_names();
 const char* to_string(MomentPremise premise);
 
 struct VehicleOptions {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "aerobat/io/names.h"
 
 namespace aerobat::geometry {
 
@@ -127,7 +128,8 @@ const char* to_string(SectionLawKind kind);
 /// Which lifting line computes the aerodynamic constants (see aero/multi_surface.h): the thesis's one
 /// merged chord per plate (kMerged, the default) or one lifting line per surface with mutual induction.
 enum class LiftingLineKind { kMerged, kMultiSurface };
-/// "merged" or "multi_surface".
+/// The lifting lines' names: "merged", "multi_surface".
+const io::NameTable<LiftingLineKind>& lifting_line_names();
 const char* to_string(LiftingLineKind kind);
 
 /// Discretisation settings stored with the planform.

@@ -17,10 +17,13 @@
 #include "aerobat/simulation/closed_loop.h"
 #include "aerobat/simulation/log_schema.h"
 #include "aerobat/simulation/outcome.h"
+#include "aerobat/io/names.h"
 
 namespace aerobat::simulation {
 
 enum class PlantKind { kSimple, kFiniteSection, kFiniteSectionNoOmega, kFiniteSectionNoWake };
+/// The plants' names, in the order the report and the messages list them.
+const io::NameTable<PlantKind>& plant_names();
 const char* to_string(PlantKind kind);
 /// The plant named as to_string names it. @throws InputError naming `field` and the name if unknown.
 PlantKind parse_plant(const std::string& name, const std::string& field);
