@@ -5,21 +5,27 @@
 
 namespace aerobat::aero {
 
+SimpleModelConstants simple_constants_of(const std::vector<PlateCoefficients>& plates) {
+  SimpleModelConstants k;
+  for (const PlateCoefficients& p : plates) {
+    if (p.plate == geometry::PlateKind::kHorizontal) {
+      k.k_h_kg_m = p.K_out_wake_kg_m;
+      k.k_hp_kg_m = p.K_in_wake_kg_m;
+    } else {
+      k.k_v_kg_m = p.K_out_wake_kg_m;
+      k.k_vp_kg_m = p.K_in_wake_kg_m;
+    }
+  }
+  return k;
+}
+
 AerodynamicConstants collect_constants(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates) {
   AerodynamicConstants out;
   out.aircraft = planform.name;
   out.planform_fingerprint = planform.fingerprint();
   out.air_density_kg_m3 = planform.air_density_kg_m3;
-  for (const PlateCoefficients& p : plates) {
-    if (p.plate == geometry::PlateKind::kHorizontal) {
-      out.simple.k_h_kg_m = p.K_out_wake_kg_m;
-      out.simple.k_hp_kg_m = p.K_in_wake_kg_m;
-    } else {
-      out.simple.k_v_kg_m = p.K_out_wake_kg_m;
-      out.simple.k_vp_kg_m = p.K_in_wake_kg_m;
-    }
-    out.strips.insert(out.strips.end(), p.strips.begin(), p.strips.end());
-  }
+  out.simple = simple_constants_of(plates);
+  for (const PlateCoefficients& p : plates) out.strips.insert(out.strips.end(), p.strips.begin(), p.strips.end());
   return out;
 }
 

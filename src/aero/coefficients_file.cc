@@ -113,15 +113,7 @@ CoefficientsFile fitted_coefficients(const geometry::Planform& planform, const s
   f.planform_fingerprint = planform.fingerprint();
   f.air_density_kg_m3 = planform.air_density_kg_m3;
   f.provenance = provenance;
-  for (const PlateCoefficients& p : plates) {
-    if (p.plate == geometry::PlateKind::kHorizontal) {
-      f.simple.k_h_kg_m = p.K_out_wake_kg_m;
-      f.simple.k_hp_kg_m = p.K_in_wake_kg_m;
-    } else {
-      f.simple.k_v_kg_m = p.K_out_wake_kg_m;
-      f.simple.k_vp_kg_m = p.K_in_wake_kg_m;
-    }
-  }
+  f.simple = simple_constants_of(plates);
   f.plates = plates;
   return f;
 }

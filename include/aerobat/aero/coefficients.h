@@ -27,6 +27,10 @@ struct AerodynamicConstants {
   std::vector<Strip> strips;  ///< both plates' strips, for the finite-section model (eq. 2.15)
 };
 
+/// The simple model's constants of the fitted plates: k_h, k_hp from the horizontal plate's K outside and
+/// inside the wake, k_v, k_vp from the vertical plate's (0 without one).
+SimpleModelConstants simple_constants_of(const std::vector<PlateCoefficients>& plates);
+
 /// Collects the fitted plates (horizontal and optional vertical) into the constants the models use.
 AerodynamicConstants collect_constants(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates);
 
