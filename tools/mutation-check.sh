@@ -185,10 +185,10 @@ run_suite() {
 # do not kill is run against the whole suite).
 focus_of() {
   case "$1" in
-    src/aero/*|src/io/coefficients.cc)
+    src/aero/*)
       echo 'LiftingLine|Newton|Thesis|Fit|Fourier|Regularised|NexusConstants|KnownAnswer|Coefficients|Elliptic|SinTwoAlpha|MultiSurface|CliTest' ;;
     src/dynamics/*|include/aerobat/dynamics/*|include/aerobat/control/force_model.h)
-      echo 'StripMoment|ForceModel|Trim|Balance|RigidBody|Vehicle|Propeller|Dynamics|FiniteSection|SimpleModel|Slipstream|Backstepping|Lookup' ;;
+      echo 'StripMoment|ForceModel|Trim|Balance|RigidBody|Vehicle|Propeller|Dynamics|FiniteSection|SimpleModel|Slipstream|Backstepping|Lookup|OutputErrorModel' ;;
     src/control/*|include/aerobat/control/*|include/aerobat/math/*)
       echo 'So3|Taylor|Lookup|Backstepping|ClosedLoop|ForceModel|Trajectory' ;;
     src/identification/*) echo 'Identification|EquationError|OutputError|CliCommand|FlightLog' ;;
