@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "aerobat/error.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::aero {
@@ -14,11 +15,7 @@ namespace yaml = io::yaml;
 
 namespace {
 
-std::string hex(std::uint64_t v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
-}
+constexpr const char* kFormat = "aerobat-coefficients/1";
 
 void emit_plate(YAML::Emitter& y, const PlateCoefficients& p) {
   y << YAML::BeginMap;
@@ -123,11 +120,11 @@ std::string write_coefficients(const CoefficientsFile& f) {
   y.SetDoublePrecision(kCoefficientsDigits);
   y << YAML::Comment("aerobat coefficients file (docs/coefficients-format.md); solver.name says what produced it");
   y << YAML::BeginMap;
-  y << YAML::Key << "format" << YAML::Value << "aerobat-coefficients/1";
+  y << YAML::Key << "format" << YAML::Value << kFormat;
   y << YAML::Key << "planform" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "aircraft" << YAML::Value << f.aircraft;
   y << YAML::Key << "file" << YAML::Value << f.planform_file;
-  y << YAML::Key << "fingerprint" << YAML::Value << hex(f.planform_fingerprint);
+  y << YAML::Key << "fingerprint" << YAML::Value << io::hex16(f.planform_fingerprint);
   y << YAML::EndMap;
   y << YAML::Key << "air_density_kg_m3" << YAML::Value << f.air_density_kg_m3;
   const FitProvenance& provenance = f.provenance;
@@ -161,8 +158,6 @@ std::string write_coefficients(const CoefficientsFile& f) {
 }
 
 namespace {
-
-constexpr const char* kFormat = "aerobat-coefficients/1";
 
 double non_negative(const yaml::Field& field) {
   const double value = yaml::finite(field);
@@ -303,10 +298,9 @@ CoefficientsFile parse_coefficients_file(const std::string& text, const std::str
   const std::string hex_text = yaml::name(fingerprint);
   // Digits only: std::stoull alone would also take a sign or a "0x" prefix ("-123456789abcdef" read
   // as 2^64 - 0x123456789abcdef).
-  if (hex_text.size() != 16 || hex_text.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) {
-    fingerprint.fail("expected 16 hexadecimal digits");
-  }
-  c.planform_fingerprint = std::stoull(hex_text, nullptr, 16);
+  const std::optional<std::uint64_t> value = io::parse_hex16(hex_text);
+  if (!value) fingerprint.fail("expected 16 hexadecimal digits");
+  c.planform_fingerprint = *value;
   c.air_density_kg_m3 = bounded(yaml::positive(map.required("air_density_kg_m3")), map.required("air_density_kg_m3"),
                                 kMaxAirDensity_kg_m3, "10 kg/m^3");
   if (const auto solver = map.optional("solver")) c.provenance = read_provenance(*solver);
@@ -351,10 +345,10 @@ void check_coefficients_match(const AerodynamicConstants& c, const geometry::Pla
                               const std::string& source) {
   if (c.planform_fingerprint == planform.fingerprint()) return;
   throw InputError(source, 0, "planform.fingerprint",
-                   "coefficients were computed for '" + c.aircraft + "' (fingerprint " + hex(c.planform_fingerprint) +
-                       "), not for this planform '" + planform.name + "' (" + hex(planform.fingerprint()) +
+                   "coefficients were computed for '" + c.aircraft + "' (fingerprint " + io::hex16(c.planform_fingerprint) +
+                       "), not for this planform '" + planform.name + "' (" + io::hex16(planform.fingerprint()) +
                        "); rerun 'aerobat fit' on it",
-                   hex(c.planform_fingerprint));
+                   io::hex16(c.planform_fingerprint));
 }
 
 }  // namespace aerobat::aero

@@ -12,6 +12,7 @@
 #include "aerobat/dynamics/balance.h"
 #include "aerobat/io/data_dir.h"
 #include "aerobat/io/files.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/report/aero_sections.h"
 #include "aerobat/report/balance_section.h"
 #include "aerobat/report/closed_loop_sections.h"
@@ -45,12 +46,6 @@ std::string shell_word(const std::string& word) {
   std::string out = "'";
   for (char ch : word) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
   return out + "'";
-}
-
-std::string hex16(std::uint64_t v) {
-  char buffer[20];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
-  return buffer;
 }
 
 /// The commands that regenerate the report's inputs and the report itself.
@@ -176,7 +171,7 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
   report::ReportWriter writer(output, gnuplot);
   writer.heading(1, "aerobat report: " + name);
   writer.paragraph("- aerobat " + std::string(AEROBAT_VERSION) + "\n- planform: " + planform.name + " (`" +
-                   display_path(a.planform) + "`, fingerprint " + hex16(planform.fingerprint()) + ")\n" +
+                   display_path(a.planform) + "`, fingerprint " + io::hex16(planform.fingerprint()) + ")\n" +
                    "- contents and methods: docs/report.md\n\nRegenerate (from the repository root, after building):");
   writer.code_block(regeneration_commands(a, output, name));
   if (!a.compare.empty() || !a.montecarlo.empty()) {

@@ -12,6 +12,7 @@
 
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/error.h"
+#include "aerobat/io/hex.h"
 #include "shooting.h"
 
 namespace aerobat::identification {
@@ -202,13 +203,10 @@ bool theta_covariance(ceres::Problem& problem, const std::vector<std::vector<dou
 
 IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& o) {
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
-    char log_print[20], planform_print[20];
-    std::snprintf(log_print, sizeof log_print, "%016llx", static_cast<unsigned long long>(*log.planform_fingerprint));
-    std::snprintf(planform_print, sizeof planform_print, "%016llx", static_cast<unsigned long long>(planform.fingerprint()));
     throw InputError(log.source, 1, "planform_fingerprint",
                      std::string("recorded for another planform: the log's is '") + log.aircraft + "' (fingerprint " +
-                         log_print + "), " + planform.source_file + " is '" + planform.name + "' (fingerprint " +
-                         planform_print + "); a different geometry, density or mass properties, even under the same name");
+                         io::hex16(*log.planform_fingerprint) + "), " + planform.source_file + " is '" + planform.name + "' (fingerprint " +
+                         io::hex16(planform.fingerprint()) + "); a different geometry, density or mass properties, even under the same name");
   }
   if (!planform.mass || !planform.propeller) {
     throw InputError(planform.source_file, 0, planform.mass ? "propeller" : "mass_properties",

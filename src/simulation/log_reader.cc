@@ -10,6 +10,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::simulation {
@@ -29,9 +30,8 @@ void read_provenance(const std::string& line, LogData& log) {
     return line.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
   };
   log.aircraft = field("aircraft");
-  const std::string hex = field("planform_fingerprint");
-  if (hex.size() == 16 && hex.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos) {
-    log.planform_fingerprint = std::strtoull(hex.c_str(), nullptr, 16);
+  if (const std::optional<std::uint64_t> fingerprint = io::parse_hex16(field("planform_fingerprint"))) {
+    log.planform_fingerprint = *fingerprint;
   }
 }
 

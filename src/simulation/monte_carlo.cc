@@ -11,6 +11,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
 #include "aerobat/math/scalar.h"
 
@@ -246,11 +247,7 @@ std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec) {
     os << in.rdbuf();
     scenario_text = os.str();
   }
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%016llx",
-                static_cast<unsigned long long>(fnv1a(spec_text(scenario, spec) + "\n" + scenario_text + "\n" +
-                                                      AEROBAT_VERSION)));
-  return buffer;
+  return io::hex16(fnv1a(spec_text(scenario, spec) + "\n" + scenario_text + "\n" + AEROBAT_VERSION));
 }
 
 std::string runs_csv(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,

@@ -11,6 +11,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/io/data_dir.h"
 #include "aerobat/io/yaml_reader.h"
 #include "aerobat/math/scalar.h"
@@ -72,12 +73,6 @@ class JsonArray {
   const char* format_;
   bool first_ = true;
 };
-
-std::string hex64(std::uint64_t x) {
-  char buffer[24];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(x));
-  return buffer;
-}
 
 // ---- the planform's plates as outlines ---------------------------------------------------------------
 
@@ -230,8 +225,8 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
     throw InputError(log_path, 1, "planform_fingerprint",
                      "the log was recorded for '" + log.aircraft + "', not for the planform '" + planform.name + "' (" +
-                         planform.source_file + ", fingerprint " + hex64(planform.fingerprint()) + ")",
-                     hex64(*log.planform_fingerprint));
+                         planform.source_file + ", fingerprint " + io::hex16(planform.fingerprint()) + ")",
+                     io::hex16(*log.planform_fingerprint));
   }
   if (!planform.mass) {
     throw InputError(planform.source_file, 0, "mass_properties",
@@ -260,7 +255,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   data += "\"title\":" + json_string(o.title) + ",\"aircraft\":" + json_string(planform.name) +
           ",\"planform_file\":" + json_string(std::filesystem::path(planform.source_file).filename().string()) +
           ",\"log_file\":" + json_string(std::filesystem::path(log_path).filename().string()) +
-          ",\"fingerprint\":\"" + hex64(planform.fingerprint()) + "\"";
+          ",\"fingerprint\":\"" + io::hex16(planform.fingerprint()) + "\"";
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, ",\"log_rows\":%zu,\"stride\":%zu,\"log_rate_hz\":%.6g,\"mass_kg\":%.6g}",
                 n, frames.stride, frames.log_rate_hz, mass_kg);
