@@ -55,15 +55,19 @@ target_link_libraries(aerobat_math INTERFACE Eigen3::Eigen)
 set(AEROBAT_STAGE_TABLE "# stage: the earlier stages whose headers it may include (CMakeLists.txt, aerobat_stage)\n")
 set(AEROBAT_STAGE_TARGETS aerobat_math)
 set(AEROBAT_SOURCES "")
-# aerobat_stage(<stage> TARGET <name> SOURCES <globs under src/> READS <stages> PACKAGES <private packages>)
+# aerobat_stage(<stage> [TARGET <name>] [DIR <folder of the sources, default src>] SOURCES <globs under DIR>
+#               READS <stages> PACKAGES <private packages>)
 macro(aerobat_stage stage)
-  cmake_parse_arguments(_stage "" "TARGET" "SOURCES;READS;PACKAGES" ${ARGN})
+  cmake_parse_arguments(_stage "" "TARGET;DIR" "SOURCES;READS;PACKAGES" ${ARGN})
   if(NOT _stage_TARGET)
     set(_stage_TARGET aerobat_${stage})
   endif()
+  if(NOT _stage_DIR)
+    set(_stage_DIR src)
+  endif()
   set(_stage_sources "")
   foreach(_pattern IN LISTS _stage_SOURCES)
-    file(GLOB _found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${_pattern})
+    file(GLOB _found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${_stage_DIR}/${_pattern})
     list(APPEND _stage_sources ${_found})
   endforeach()
   add_library(${_stage_TARGET} ${_stage_sources})
@@ -74,8 +78,10 @@ macro(aerobat_stage stage)
   target_link_libraries(${_stage_TARGET} PUBLIC ${_stage_links} PRIVATE $<BUILD_INTERFACE:aerobat_warnings> ${_stage_PACKAGES})
   target_compile_definitions(${_stage_TARGET} PRIVATE AEROBAT_VERSION="${PROJECT_VERSION}")
   set(AEROBAT_TARGET_OF_${stage} ${_stage_TARGET})
-  list(APPEND AEROBAT_STAGE_TARGETS ${_stage_TARGET})
-  list(APPEND AEROBAT_SOURCES ${_stage_sources})
+  if(_stage_DIR STREQUAL "src")
+    list(APPEND AEROBAT_STAGE_TARGETS ${_stage_TARGET})
+    list(APPEND AEROBAT_SOURCES ${_stage_sources})
+  endif()
   string(REPLACE ";" " " _reads "${_stage_READS}")
   string(APPEND AEROBAT_STAGE_TABLE "${stage}: ${_reads}\n")
 endmacro()
@@ -90,9 +96,15 @@ aerobat_stage(identification SOURCES identification/*.cc READS simulation dynami
               PACKAGES Ceres::ceres yaml-cpp ${SuiteSparse_LIBRARIES})
 aerobat_stage(viz SOURCES viz/*.cc READS simulation geometry io PACKAGES yaml-cpp)
 aerobat_stage(report SOURCES report/*.cc READS viz simulation dynamics aero geometry io)
-# The command-line program's commands (src/cli/); the executable below is src/main.cc alone.
-aerobat_stage(cli TARGET aerobat_commands SOURCES cli/*.cc
+# The command-line program (apps/aerobat/): its commands (apps/aerobat/cli/, private headers included as
+# "cli/...", never installed) are the last stage of the table but not part of the library; the
+# executable is apps/aerobat/main.cc alone.
+set(_aerobat_shared_libs ${BUILD_SHARED_LIBS})
+set(BUILD_SHARED_LIBS OFF)  # the commands are linked into the executable and the tests, never installed
+aerobat_stage(cli TARGET aerobat_commands DIR apps/aerobat SOURCES cli/*.cc
               READS report viz identification simulation dynamics aero geometry io PACKAGES CLI11::CLI11 yaml-cpp)
+set(BUILD_SHARED_LIBS ${_aerobat_shared_libs})
+target_include_directories(aerobat_commands PUBLIC ${PROJECT_SOURCE_DIR}/apps/aerobat)
 file(WRITE ${PROJECT_BINARY_DIR}/aerobat_stages.txt "${AEROBAT_STAGE_TABLE}")
 # The whole library, aerobat::aerobat: every stage.
 add_library(aerobat INTERFACE)
@@ -110,9 +122,9 @@ set_source_files_properties(${AEROBAT_ERRNO_FREE_SOURCES} PROPERTIES COMPILE_OPT
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_dir.cc PROPERTIES COMPILE_DEFINITIONS
   "AEROBAT_BUILD_TREE_DIR=\"${PROJECT_BINARY_DIR}\";AEROBAT_SOURCE_TREE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-add_executable(aerobat_cli src/main.cc)
+add_executable(aerobat_cli apps/aerobat/main.cc)
 set_target_properties(aerobat_cli PROPERTIES OUTPUT_NAME aerobat)
-target_link_libraries(aerobat_cli PRIVATE aerobat aerobat_warnings)
+target_link_libraries(aerobat_cli PRIVATE aerobat_commands aerobat_warnings)
 
 # The Python module (python/, docs/python.md): ON when pybind11 and Debian's Python are found, except in
 # the sanitizer and fuzz builds (an instrumented module cannot be loaded by a plain interpreter).

@@ -17,7 +17,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/fit.h"
 #include "aerobat/aero/sweep.h"
-#include "aerobat/cli/options.h"
+#include "aerobat/io/range.h"
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/balance.h"
 #include "aerobat/dynamics/propeller.h"
@@ -51,7 +51,7 @@ py::object to_string_array(const std::vector<std::string>& v) {
 /// The angles in radians as the CLI computes them: "start:stop:step" or one angle through the CLI's own
 /// parser; a sequence of degrees each checked and converted the same way (AlphaRange::angles_rad).
 std::vector<double> alphas_rad(const py::object& alpha_deg) {
-  if (py::isinstance<py::str>(alpha_deg)) return cli::parse_alpha_range(alpha_deg.cast<std::string>(), "alpha_deg").angles_rad();
+  if (py::isinstance<py::str>(alpha_deg)) return io::parse_alpha_range(alpha_deg.cast<std::string>(), "alpha_deg").angles_rad();
   std::vector<double> out;
   for (const py::handle item : alpha_deg) {
     const double a = item.cast<double>();

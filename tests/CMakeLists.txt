@@ -6,7 +6,7 @@ file(GLOB_RECURSE AEROBAT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 list(FILTER AEROBAT_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*")
 add_executable(aerobat_tests ${AEROBAT_TEST_SOURCES})
 target_include_directories(aerobat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerobat_tests PRIVATE aerobat aerobat_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(aerobat_tests PRIVATE aerobat aerobat_commands aerobat_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(aerobat_tests PRIVATE
   AEROBAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AEROBAT_CLI_PATH="$<TARGET_FILE:aerobat_cli>"

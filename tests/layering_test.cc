@@ -1,5 +1,5 @@
-// The library's boundaries (docs/architecture.md): every #include of an aerobat header, in src/ and in
-// include/aerobat/, against the stage table that CMakeLists.txt links the stage targets by (written to
+// The library's boundaries (docs/architecture.md): every #include of an aerobat header, in src/, in
+// include/aerobat/ and in the command-line program's apps/aerobat/, against the stage table that CMakeLists.txt links the stage targets by (written to
 // the build tree as aerobat_stages.txt). A stage may include its own headers, math/'s (the leaf) and
 // those of the earlier stages it is declared to read; error.h belongs to io. The table itself must list
 // every source folder and name only stages above it: the data flows one way.
@@ -62,7 +62,7 @@ std::vector<std::pair<std::string, Include>> includes_under(const fs::path& root
     const std::string ext = entry.path().extension().string();
     if (ext != ".cc" && ext != ".h") continue;
     const fs::path relative = fs::relative(entry.path(), root / dir);
-    // src/error.cc and include/aerobat/error.h are io's; src/main.cc is the executable (reads all).
+    // src/error.cc and include/aerobat/error.h are io's; apps/aerobat/main.cc is the executable.
     const std::string first = relative.begin()->string();
     const std::string stage = relative.has_parent_path() ? first : (first == "main.cc" ? "" : "io");
     std::ifstream in(entry.path());
@@ -86,10 +86,12 @@ TEST(Layering, TheStageTableListsEverySourceFolderAndEachStageReadsOnlyStagesAbo
     }
     above.insert(stage);
   }
-  for (const auto& entry : fs::directory_iterator(fs::path(AEROBAT_SOURCE_DIR) / "src")) {
-    if (entry.is_directory()) {
-      EXPECT_TRUE(table.reads.count(entry.path().filename().string()))
-          << "src/" << entry.path().filename().string() << " is not a stage of CMakeLists.txt's table";
+  for (const char* root : {"src", "apps/aerobat"}) {
+    for (const auto& entry : fs::directory_iterator(fs::path(AEROBAT_SOURCE_DIR) / root)) {
+      if (entry.is_directory()) {
+        EXPECT_TRUE(table.reads.count(entry.path().filename().string()))
+            << root << "/" << entry.path().filename().string() << " is not a stage of CMakeLists.txt's table";
+      }
     }
   }
 }
@@ -99,6 +101,7 @@ TEST(Layering, NoFileIncludesAHeaderOfALaterOrUndeclaredStage) {
   const fs::path root(AEROBAT_SOURCE_DIR);
   std::vector<std::pair<std::string, Include>> all = includes_under(root, "src");
   for (auto& i : includes_under(root, "include/aerobat")) all.push_back(i);
+  for (auto& i : includes_under(root, "apps/aerobat")) all.push_back(i);
   ASSERT_GT(all.size(), 100u) << "the scan found too few includes to be reading the tree";
   for (const auto& [stage, include] : all) {
     if (stage.empty()) continue;  // the executable

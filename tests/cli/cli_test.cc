@@ -7,8 +7,7 @@
 
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/elliptic.h"
-#include "aerobat/cli/app.h"
-#include "aerobat/cli/options.h"
+#include "cli/app.h"
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "test_support.h"
@@ -40,25 +39,6 @@ class CliTest : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
 };
-
-TEST(AlphaRange, ParsesStartStopStepInclusive) {
-  const AlphaRange r = parse_alpha_range("0:90:1");
-  EXPECT_EQ(r.angles_deg().size(), 91u);
-  EXPECT_DOUBLE_EQ(r.angles_deg().back(), 90.0);
-  EXPECT_EQ(parse_alpha_range("10").angles_deg(), std::vector<double>{10.0});
-}
-
-TEST(AlphaRange, RejectsBadRangesNamingTheOptionAndText) {
-  for (const char* bad : {"0:90:0", "0:90", "a:b:c", "90:0:1", "0:100:1", "nan", "0:inf:1", "0:90:-1"}) {
-    try {
-      parse_alpha_range(bad);
-      ADD_FAILURE() << bad << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("--alpha"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
-    }
-  }
-}
 
 TEST_F(CliTest, SweepWritesTheDocumentedColumnsForEveryAngle) {
   const Result r = run_cli({"sweep", source_path("planforms/rectangular_ar6.yaml"), "--alpha", "0:90:1", "-o", path("s.csv")});

@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "aerobat/aero/fit.h"
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"

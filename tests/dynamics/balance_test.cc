@@ -15,7 +15,7 @@
 #include "aerobat/aero/section_law.h"
 #include "aerobat/aero/sweep.h"
 #include "aerobat/aero/fit.h"
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/error.h"
 #include "aerobat/simulation/scenario.h"

@@ -3,7 +3,7 @@
 # (the parsers need none of them), instrumented by the aerobat_warnings flags for fuzzing.
 set(AEROBAT_FUZZ_SOURCES ${AEROBAT_SOURCES})
 list(FILTER AEROBAT_FUZZ_SOURCES EXCLUDE REGEX ".*/src/(report|viz)/.*")
-list(FILTER AEROBAT_FUZZ_SOURCES EXCLUDE REGEX ".*/src/cli/(app|.*_command|.*_commands|progress)\\.cc$")
+
 add_library(aerobat_fuzz_parsers STATIC ${AEROBAT_FUZZ_SOURCES})
 target_include_directories(aerobat_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(aerobat_fuzz_parsers

@@ -1,11 +1,11 @@
 // libFuzzer target: the command line's range and shard options (--alpha, --speed, ... and --shard).
-#include "aerobat/cli/options.h"
+#include "aerobat/io/range.h"
 #include "aerobat/simulation/monte_carlo.h"
 #include "fuzz_contract.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   aerobat::fuzz::run_contract(data, size, [](const std::string& text) {
-    const aerobat::cli::NumberRange r = aerobat::cli::parse_range(text, "--speed", 0.0, 200.0, "m/s");
+    const aerobat::io::NumberRange r = aerobat::io::parse_range(text, "--speed", 0.0, 200.0, "m/s");
     const std::vector<double> values = r.values();
     if (values.empty() || values.size() > 100001) aerobat::fuzz::contract_broken("range with no or too many values", text);
     for (double v : values) {
@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   });
   aerobat::fuzz::run_contract(data, size, [](const std::string& text) {
-    (void)aerobat::cli::parse_alpha_range(text, "--alpha").angles_rad();
+    (void)aerobat::io::parse_alpha_range(text, "--alpha").angles_rad();
   });
   aerobat::fuzz::run_contract(data, size, [](const std::string& text) {
     const aerobat::simulation::Shard s = aerobat::simulation::parse_shard(text, "--shard");

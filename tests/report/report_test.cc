@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 #include "aerobat/error.h"
 #include "aerobat/report/aero_sections.h"
 #include "aerobat/report/report_writer.h"

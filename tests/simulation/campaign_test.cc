@@ -5,13 +5,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/monte_carlo.h"
-#include "../../src/cli/progress.h"
+#include "cli/progress.h"
 #include "test_support.h"
 
 namespace aerobat::simulation {

@@ -9,7 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 #include "aerobat/error.h"
 #include "aerobat/identification/flight_log.h"
 #include "aerobat/io/yaml_reader.h"

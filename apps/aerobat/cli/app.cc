@@ -1,4 +1,4 @@
-#include "aerobat/cli/app.h"
+#include "cli/app.h"
 
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
@@ -11,7 +11,7 @@
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/yaml_reader.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

@@ -18,7 +18,7 @@
 #include "aerobat/report/closed_loop_sections.h"
 #include "aerobat/report/fidelity_sections.h"
 #include "aerobat/report/report_writer.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

@@ -16,7 +16,7 @@
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/critical_rate.h"
 #include "aerobat/simulation/monte_carlo.h"
-#include "commands.h"
+#include "cli/commands.h"
 #include "progress.h"
 
 namespace aerobat::cli {

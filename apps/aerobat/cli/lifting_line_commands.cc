@@ -9,12 +9,12 @@
 #include "aerobat/aero/fit.h"
 #include "aerobat/aero/multi_surface.h"
 #include "aerobat/aero/sweep.h"
-#include "aerobat/cli/options.h"
+#include "aerobat/io/range.h"
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
 #include "aerobat/math/scalar.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 
@@ -42,14 +42,14 @@ void add_lifting_line_options(CLI::App& cmd, LiftingLineArgs& a) {
 
 struct Prepared {
   geometry::Planform planform;
-  AlphaRange range;
+  io::AlphaRange range;
   aero::PlanformSweepRequest request;
 };
 
 Prepared prepare(const LiftingLineArgs& a) {
   Prepared p;
   p.planform = geometry::load_planform(a.planform);
-  p.range = parse_alpha_range(a.alpha);
+  p.range = io::parse_alpha_range(a.alpha);
   const geometry::SolverSettings& settings = p.planform.solver;
   p.request.solver = a.solver == "thesis" ? aero::SolverKind::kThesis : aero::SolverKind::kNewton;
   p.request.section_law = settings.section_law;

@@ -7,7 +7,7 @@
 #include "aerobat/io/files.h"
 #include "aerobat/simulation/scenario.h"
 #include "aerobat/simulation/compare.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

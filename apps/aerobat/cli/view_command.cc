@@ -6,7 +6,7 @@
 #include "aerobat/geometry/planform.h"
 #include "aerobat/io/files.h"
 #include "aerobat/viz/replay.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

@@ -11,7 +11,7 @@
 #include "aerobat/io/files.h"
 #include "aerobat/math/scalar.h"
 #include "aerobat/report/balance_section.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

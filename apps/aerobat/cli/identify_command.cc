@@ -10,7 +10,7 @@
 #include "aerobat/identification/identify.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/files.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 

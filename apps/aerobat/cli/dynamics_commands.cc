@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "aerobat/aero/coefficients.h"
-#include "aerobat/cli/options.h"
+#include "aerobat/io/range.h"
 #include "aerobat/dynamics/balance.h"
 #include "aerobat/dynamics/trim.h"
 #include "aerobat/error.h"
@@ -13,7 +13,7 @@
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "aerobat/math/scalar.h"
-#include "commands.h"
+#include "cli/commands.h"
 
 namespace aerobat::cli {
 
@@ -98,7 +98,7 @@ void add_trim_command(CLI::App& app, TrimArgs& a) {
 }
 
 int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
-  const NumberRange speeds = parse_range(a.speed, "--speed", 0.0, 200.0, "m/s");
+  const io::NumberRange speeds = io::parse_range(a.speed, "--speed", 0.0, 200.0, "m/s");
   io::check_output_file(a.output, "--output", {a.planform, a.coefficients});
   const Models m = load_models(a);
   const std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>> models[] = {
@@ -148,10 +148,10 @@ void add_forces_command(CLI::App& app, ForcesArgs& a) {
 
 int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
   if (!std::isfinite(a.speed_mps)) throw InputError("", 0, "--speed", "must be finite", std::to_string(a.speed_mps));
-  const std::vector<double> alphas = parse_range(a.alpha, "--alpha", -180.0, 180.0, "deg").values();
-  const std::vector<double> betas = parse_range(a.beta, "--beta", -90.0, 90.0, "deg").values();
-  const std::vector<double> rates = parse_range(a.rate, "--rate", -100.0, 100.0, "rad/s").values();
-  const std::vector<double> thrusts = parse_range(a.thrust, "--thrust", 0.0, 1e4, "N").values();
+  const std::vector<double> alphas = io::parse_range(a.alpha, "--alpha", -180.0, 180.0, "deg").values();
+  const std::vector<double> betas = io::parse_range(a.beta, "--beta", -90.0, 90.0, "deg").values();
+  const std::vector<double> rates = io::parse_range(a.rate, "--rate", -100.0, 100.0, "rad/s").values();
+  const std::vector<double> thrusts = io::parse_range(a.thrust, "--thrust", 0.0, 1e4, "N").values();
   io::check_output_file(a.output, "--output", {a.planform, a.coefficients});
   const Models m = load_models(a);
   if (!m.planform.mass) {
