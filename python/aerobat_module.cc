@@ -66,51 +66,22 @@ std::vector<double> alphas_rad(const py::object& alpha_deg) {
   return out;
 }
 
-/// The request `aerobat sweep` builds from its options (src/cli/lifting_line_commands.cc, prepare).
+/// The request `aerobat sweep` builds from its options: the library's aero::make_sweep_request on the
+/// names read through the same tables (an empty name: the planform's setting).
 aero::PlanformSweepRequest sweep_request(const geometry::Planform& planform, const py::object& alpha_deg,
                                          const std::string& solver, const std::string& section_law,
                                          const std::string& lifting_line, int stations, int fourier_terms) {
-  const geometry::SolverSettings& settings = planform.solver;
-  aero::PlanformSweepRequest request;
-  if (solver != "newton" && solver != "thesis") throw InputError("", 0, "solver", "must be newton or thesis", solver);
-  request.solver = solver == "thesis" ? aero::SolverKind::kThesis : aero::SolverKind::kNewton;
-  request.section_law = settings.section_law;
-  if (section_law == "linear") {
-    request.section_law = geometry::SectionLawKind::kLinear;
-  } else if (section_law == "flat_plate") {
-    request.section_law = geometry::SectionLawKind::kFlatPlate;
-  } else if (!section_law.empty()) {
-    throw InputError("", 0, "section_law", "must be flat_plate or linear", section_law);
+  aero::SweepChoices choices;
+  choices.solver = io::parse_name(aero::solver_names(), solver, "solver", "solver");
+  if (!section_law.empty()) {
+    choices.section_law = io::parse_name(geometry::section_law_names(), section_law, "section_law", "section law");
   }
-  request.lifting_line = settings.lifting_line;
-  if (lifting_line == "merged") {
-    request.lifting_line = geometry::LiftingLineKind::kMerged;
-  } else if (lifting_line == "multi_surface") {
-    request.lifting_line = geometry::LiftingLineKind::kMultiSurface;
-  } else if (!lifting_line.empty()) {
-    throw InputError("", 0, "lifting_line", "must be merged or multi_surface", lifting_line);
+  if (!lifting_line.empty()) {
+    choices.lifting_line = io::parse_name(geometry::lifting_line_names(), lifting_line, "lifting_line", "lifting line");
   }
-  if (request.solver == aero::SolverKind::kThesis && request.lifting_line != geometry::LiftingLineKind::kMerged) {
-    throw InputError("", 0, "lifting_line", "the thesis solver (algorithm A.1) has only the merged lifting line",
-                     geometry::to_string(request.lifting_line));
-  }
-  if (stations != 0 && !(stations >= 8 && stations <= 2000)) {
-    throw InputError("", 0, "stations", "must be in [8, 2000]", std::to_string(stations));
-  }
-  if (fourier_terms != 0 && !(fourier_terms >= 1 && fourier_terms <= 2000)) {
-    throw InputError("", 0, "fourier_terms", "must be in [1, 2000]", std::to_string(fourier_terms));
-  }
-  request.stations = stations > 0 ? stations : settings.stations;
-  if (request.solver == aero::SolverKind::kThesis && request.stations % 2 == 0) ++request.stations;
-  request.fourier_terms = fourier_terms > 0 ? fourier_terms : settings.fourier_terms;
-  request.regularised_terms = settings.regularised_terms;
-  if (request.solver == aero::SolverKind::kThesis && request.fourier_terms > request.stations) {
-    throw InputError("", 0, "fourier_terms",
-                     "must not exceed the number of stations (" + std::to_string(request.stations) + ")",
-                     std::to_string(request.fourier_terms));
-  }
-  request.alphas_rad = alphas_rad(alpha_deg);
-  return request;
+  choices.stations = stations;
+  choices.fourier_terms = fourier_terms;
+  return aero::make_sweep_request(planform, choices, alphas_rad(alpha_deg));
 }
 
 /// The per-angle table of `aerobat sweep` (docs/cli.md), one NumPy array per column.
@@ -176,7 +147,7 @@ py::dict sweep(const geometry::Planform& planform, const py::object& alpha_deg, 
   return d;
 }
 
-/// What `aerobat fit` computes (src/cli/lifting_line_commands.cc, run_fit): the sweep of its options,
+/// What `aerobat fit` computes (apps/aerobat/cli/lifting_line_commands.cc, run_fit): the sweep of its options,
 /// then each plate's fit, as a dict.
 py::dict fit(const geometry::Planform& planform, const py::object& alpha_deg, const std::string& solver,
              const std::string& section_law, const std::string& lifting_line, int stations, int fourier_terms) {

@@ -6,7 +6,7 @@ import pytest
 
 import aerobat
 
-# The CLI writes numbers with printf's %.10g (src/cli/lifting_line_commands.cc): the round trips compare
+# The CLI writes numbers with printf's %.10g (apps/aerobat/cli/lifting_line_commands.cc): the round trips compare
 # to that, the last printed digit.
 CLI_FORMAT = "%.10g"
 # eps = 0 on both rate terms gives the simple model's force "up to rounding" (dynamics/aero_model.h):

@@ -380,7 +380,52 @@ std::vector<PlateSolution> sweep_thesis(const geometry::Plate& plate, const Sect
   return out;
 }
 
-const char* to_string(SolverKind kind) { return kind == SolverKind::kNewton ? "newton" : "thesis"; }
+const io::NameTable<SolverKind>& solver_names() {
+  static const io::NameTable<SolverKind> table = {{"newton", SolverKind::kNewton}, {"thesis", SolverKind::kThesis}};
+  return table;
+}
+
+const char* to_string(SolverKind kind) { return io::name_of(solver_names(), kind).c_str(); }
+
+void SweepChoices::validate() const {
+  if (stations != 0 && !(stations >= kMinSweepStations && stations <= kMaxSweepStations)) {
+    throw InputError("", 0, "stations", "must be 0 (the planform's) or in [8, 2000]", std::to_string(stations));
+  }
+  if (fourier_terms != 0 && !(fourier_terms >= 1 && fourier_terms <= kMaxSweepStations)) {
+    throw InputError("", 0, "fourier_terms", "must be 0 (the planform's) or in [1, 2000]", std::to_string(fourier_terms));
+  }
+  if (solver == SolverKind::kThesis && lifting_line && *lifting_line != geometry::LiftingLineKind::kMerged) {
+    throw InputError("", 0, "lifting_line", "the thesis solver (algorithm A.1) has only the merged lifting line",
+                     geometry::to_string(*lifting_line));
+  }
+}
+
+PlanformSweepRequest make_sweep_request(const geometry::Planform& planform, const SweepChoices& choices,
+                                        std::vector<double> alphas_rad) {
+  choices.validate();
+  const geometry::SolverSettings& settings = planform.solver;
+  PlanformSweepRequest request;
+  request.solver = choices.solver;
+  request.section_law = choices.section_law.value_or(settings.section_law);
+  request.lifting_line = choices.lifting_line.value_or(settings.lifting_line);
+  if (request.solver == SolverKind::kThesis && request.lifting_line != geometry::LiftingLineKind::kMerged) {
+    throw InputError(planform.source_file, 0, "lifting_line",
+                     "the thesis solver (algorithm A.1) has only the merged lifting line (the planform's setting)",
+                     geometry::to_string(request.lifting_line));
+  }
+  request.stations = choices.stations > 0 ? choices.stations : settings.stations;
+  // Algorithm A.1's Simpson rule needs an odd count: the request says the count that is actually used.
+  if (request.solver == SolverKind::kThesis && request.stations % 2 == 0) ++request.stations;
+  request.fourier_terms = choices.fourier_terms > 0 ? choices.fourier_terms : settings.fourier_terms;
+  request.regularised_terms = settings.regularised_terms;
+  if (request.solver == SolverKind::kThesis && request.fourier_terms > request.stations) {
+    throw InputError("", 0, "fourier_terms",
+                     "must not exceed the number of stations (" + std::to_string(request.stations) + ")",
+                     std::to_string(request.fourier_terms));
+  }
+  request.alphas_rad = std::move(alphas_rad);
+  return request;
+}
 
 std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const PlanformSweepRequest& request) {
   AEROBAT_ASSERT(request.solver == SolverKind::kNewton || request.lifting_line == geometry::LiftingLineKind::kMerged,

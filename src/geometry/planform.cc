@@ -134,9 +134,13 @@ const char* to_string(ChordLaw law) {
   return law == ChordLaw::kElliptic ? "elliptic" : "piecewise_linear";
 }
 
-const char* to_string(SectionLawKind kind) {
-  return kind == SectionLawKind::kFlatPlate ? "flat_plate" : "linear";
+const io::NameTable<SectionLawKind>& section_law_names() {
+  static const io::NameTable<SectionLawKind> table = {{"flat_plate", SectionLawKind::kFlatPlate},
+                                                      {"linear", SectionLawKind::kLinear}};
+  return table;
 }
+
+const char* to_string(SectionLawKind kind) { return io::name_of(section_law_names(), kind).c_str(); }
 
 const io::NameTable<LiftingLineKind>& lifting_line_names() {
   static const io::NameTable<LiftingLineKind> table = {{"merged", LiftingLineKind::kMerged},

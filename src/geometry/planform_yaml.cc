@@ -382,8 +382,7 @@ SolverSettings read_solver(const Field& field) {
   solver.fourier_terms = read_terms(map, "fourier_terms", solver.fourier_terms, solver.stations);
   solver.regularised_terms = read_terms(map, "regularised_terms", solver.regularised_terms, solver.stations);
   if (const auto law = map.optional("section_law")) {
-    solver.section_law = choice<SectionLawKind>(
-        *law, {{"flat_plate", SectionLawKind::kFlatPlate}, {"linear", SectionLawKind::kLinear}}, "section law");
+    solver.section_law = choice<SectionLawKind>(*law, section_law_names(), "section law");
   }
   if (const auto kind = map.optional("lifting_line")) {
     solver.lifting_line = choice<LiftingLineKind>(*kind, lifting_line_names(), "lifting line");

@@ -27,23 +27,19 @@ std::string format(const char* fmt, double v) {
 
 }  // namespace
 
-const char* to_string(CompareOption option) {
-  switch (option) {
-    case CompareOption::kNominal: return "nominal";
-    case CompareOption::kSaturation: return "saturation";
-    case CompareOption::kNoise: return "noise";
-  }
-  return "unknown";
+const io::NameTable<CompareOption>& compare_option_names() {
+  static const io::NameTable<CompareOption> table = {
+      {"nominal", CompareOption::kNominal}, {"saturation", CompareOption::kSaturation}, {"noise", CompareOption::kNoise}};
+  return table;
 }
 
+const char* to_string(CompareOption option) { return io::name_of(compare_option_names(), option).c_str(); }
+
 CompareOption parse_compare_option(const std::string& name, const std::string& field) {
-  for (CompareOption o : {CompareOption::kNominal, CompareOption::kSaturation, CompareOption::kNoise}) {
-    if (name == to_string(o)) return o;
-  }
   if (name == "feedforward") {
     throw InputError("", 0, field, "the feedforward option is now the moment premise 'net' (--moment net)", name);
   }
-  throw InputError("", 0, field, "unknown option (known: nominal, saturation, noise)", name);
+  return io::parse_name(compare_option_names(), name, field, "option");
 }
 
 std::string comparison_label(const std::string& scenario, const std::string& lookup, const std::string& plant,

@@ -36,20 +36,16 @@ bool tracked(const CompareRow& row) { return row.summary.outcome == Outcome::kTr
 
 }  // namespace
 
-const char* to_string(RateTermMask mask) {
-  switch (mask) {
-    case RateTermMask::kInWash: return "in_wash";
-    case RateTermMask::kOutOfWash: return "out_of_wash";
-    case RateTermMask::kBoth: return "both";
-  }
-  return "unknown";
+const io::NameTable<RateTermMask>& rate_term_mask_names() {
+  static const io::NameTable<RateTermMask> table = {
+      {"in_wash", RateTermMask::kInWash}, {"out_of_wash", RateTermMask::kOutOfWash}, {"both", RateTermMask::kBoth}};
+  return table;
 }
 
+const char* to_string(RateTermMask mask) { return io::name_of(rate_term_mask_names(), mask).c_str(); }
+
 RateTermMask parse_rate_term_mask(const std::string& name, const std::string& field) {
-  for (RateTermMask m : {RateTermMask::kInWash, RateTermMask::kOutOfWash, RateTermMask::kBoth}) {
-    if (name == to_string(m)) return m;
-  }
-  throw InputError("", 0, field, "unknown strip set (known: in_wash, out_of_wash, both)", name);
+  return io::parse_name(rate_term_mask_names(), name, field, "strip set");
 }
 
 void CriticalRateSpec::validate() const {

@@ -1,13 +1,17 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/elliptic.h"
 #include "cli/app.h"
+#include "cli/commands.h"
+#include "aerobat/math/scalar.h"
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "test_support.h"
@@ -171,6 +175,67 @@ TEST_F(CliTest, UnknownOptionIsAUsageError) {
   const Result r = run_cli({"sweep", source_path("planforms/elliptic_ar8.yaml"), "--alhpa", "10"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--alhpa"), std::string::npos) << r.err;
+}
+
+TEST(CommandTable, EveryCommandHasItsOwnNameAndTheHelpListsEachOne) {
+  CLI::App app;
+  std::set<std::string> names;
+  const auto commands = all_commands();
+  for (const auto& c : commands) {
+    const CLI::App* sub = c->add_to(app);
+    ASSERT_NE(sub, nullptr);
+    EXPECT_TRUE(names.insert(sub->get_name()).second) << sub->get_name() << " twice in the table";
+  }
+  EXPECT_EQ(names.size(), 14u);
+  std::ostringstream out, err;
+  ASSERT_EQ(run({"--help"}, out, err), 0);
+  for (const std::string& name : names) EXPECT_NE(out.str().find(name), std::string::npos) << name;
+}
+
+/// The default --help shows for `option` of `command` ("" if the option is not found).
+std::string shown_default(const std::string& command, const std::string& option) {
+  std::ostringstream out, err;
+  EXPECT_EQ(run({command, "--help"}, out, err), 0);
+  const std::string help = out.str();
+  const std::size_t at = help.find("  " + option + " ");
+  if (at == std::string::npos) return "";
+  const std::size_t equals = help.find('=', at), end = help.find_first_of(" \n", help.find(' ', at + 2) + 1);
+  if (equals == std::string::npos || equals > end) return "";
+  return help.substr(equals + 1, help.find_first_of(" \n", equals) - equals - 1);
+}
+
+std::string g(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+TEST(CommandOptions, ShowTheLibrarysOwnDefaultsInTheUsersUnits) {
+  const simulation::MonteCarloSpec spec;
+  EXPECT_EQ(shown_default("montecarlo", "--attitude-error-deg"), g(spec.max_attitude_error_rad * math::kDegreesPerRadian));
+  EXPECT_EQ(shown_default("montecarlo", "--k-error-percent"), g(spec.k_fraction * 100.0));
+  EXPECT_EQ(shown_default("montecarlo", "--noise-attitude-deg"), g(spec.noise.attitude_rad * math::kDegreesPerRadian));
+  const identification::IdentifyOptions identify;
+  EXPECT_EQ(shown_default("identify", "--node-interval"), g(identify.node_interval_s));
+  EXPECT_EQ(shown_default("identify", "--sigma-rate"), g(identify.sigma_rate_radps));
+  EXPECT_EQ(shown_default("trim", "--wake"), io::name_of(dynamics::wake_model_names(), dynamics::VehicleOptions{}.wake));
+  EXPECT_EQ(shown_default("trim", "--slipstream"),
+            io::name_of(dynamics::slipstream_names(), dynamics::FiniteSectionOptions{}.slipstream));
+  EXPECT_EQ(shown_default("critical-rate", "--tolerance"), g(simulation::CriticalRateSpec{}.tolerance));
+}
+
+TEST_F(CliTest, ALibraryFieldsErrorNamesTheOptionThatSetsIt) {
+  // make_sweep_request refuses the field lifting_line; the command line names its own option.
+  const Result r = run_cli({"sweep", source_path("planforms/elliptic_ar8.yaml"), "--alpha", "10", "--solver", "thesis",
+                            "--lifting-line", "multi_surface"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--lifting-line: the thesis solver"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("multi_surface"), std::string::npos) << r.err;
+  const Result terms = run_cli({"sweep", source_path("planforms/elliptic_ar8.yaml"), "--alpha", "10", "--solver",
+                                "thesis", "-n", "21", "--fourier-terms", "30"});
+  EXPECT_EQ(terms.code, 1);
+  EXPECT_NE(terms.err.find("--fourier-terms: must not exceed the number of stations (21)"), std::string::npos)
+      << terms.err;
 }
 
 }  // namespace

@@ -5,12 +5,15 @@
 #include <set>
 #include <string>
 
+#include "aerobat/aero/sweep.h"
 #include "aerobat/control/lookup.h"
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
 #include "aerobat/io/names.h"
+#include "aerobat/simulation/compare.h"
+#include "aerobat/simulation/critical_rate.h"
 #include "aerobat/simulation/scenario.h"
 
 namespace aerobat::io {
@@ -34,6 +37,10 @@ TEST(NameTable, EachEnumsTableNamesEveryValueOnceAndParsesItsNamesBack) {
   expect_a_bijection(dynamics::slipstream_names(), "slipstream");
   expect_a_bijection(dynamics::moment_premise_names(), "moment premise");
   expect_a_bijection(geometry::lifting_line_names(), "lifting line");
+  expect_a_bijection(geometry::section_law_names(), "section law");
+  expect_a_bijection(aero::solver_names(), "solver");
+  expect_a_bijection(simulation::compare_option_names(), "option");
+  expect_a_bijection(simulation::rate_term_mask_names(), "strip set");
   EXPECT_EQ(simulation::plant_names().size(), 4u);
 }
 
@@ -43,6 +50,10 @@ TEST(NameTable, ToStringIsTheTablesName) {
   for (const auto& [name, value] : dynamics::slipstream_names()) EXPECT_EQ(dynamics::to_string(value), name);
   for (const auto& [name, value] : dynamics::moment_premise_names()) EXPECT_EQ(dynamics::to_string(value), name);
   for (const auto& [name, value] : geometry::lifting_line_names()) EXPECT_EQ(geometry::to_string(value), name);
+  for (const auto& [name, value] : geometry::section_law_names()) EXPECT_EQ(geometry::to_string(value), name);
+  for (const auto& [name, value] : aero::solver_names()) EXPECT_EQ(aero::to_string(value), name);
+  for (const auto& [name, value] : simulation::compare_option_names()) EXPECT_EQ(simulation::to_string(value), name);
+  for (const auto& [name, value] : simulation::rate_term_mask_names()) EXPECT_EQ(simulation::to_string(value), name);
 }
 
 TEST(NameTable, AnUnknownNameIsRefusedWithTheFieldTheNameAndTheKnownOnes) {

@@ -15,43 +15,59 @@
 
 namespace aerobat::cli {
 
+namespace {
+
+template <typename Args>
+std::unique_ptr<Command> command(CLI::App* (*add)(CLI::App&, Args&), int (*run)(const Args&, std::ostream&, std::ostream&)) {
+  return std::make_unique<CommandOf<Args>>(add, run);
+}
+
+/// The command-line option that sets a library field: the library names a field of its options struct
+/// ("fourier_terms") and the command line spells it as a long option ("--fourier-terms"). Returns the
+/// field unchanged when the command has no option of that spelling that takes a value.
+std::string option_of_field(const CLI::App& command, const std::string& field) {
+  if (field.empty() || field[0] == '-') return field;
+  std::string option = "--" + field;
+  std::replace(option.begin(), option.end(), '_', '-');
+  for (const CLI::Option* o : command.get_options()) {
+    if (o->get_expected_min() > 0 && o->check_lname(option.substr(2))) return option;
+  }
+  return field;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<Command>> all_commands() {
+  std::vector<std::unique_ptr<Command>> table;
+  table.push_back(command(add_sweep_command, run_sweep));
+  table.push_back(command(add_fit_command, run_fit));
+  table.push_back(command(add_trim_command, run_trim));
+  table.push_back(command(add_forces_command, run_forces));
+  table.push_back(command(add_balance_command, run_balance));
+  table.push_back(command(add_view_command, run_view));
+  table.push_back(command(add_simulate_command, run_simulate));
+  table.push_back(command(add_identify_command, run_identify));
+  table.push_back(command(add_report_command, run_report));
+  table.push_back(command(add_compare_command, run_compare));
+  table.push_back(command(add_critical_rate_command, run_critical_rate));
+  table.push_back(command(add_campaign_merge_command, run_campaign_merge));
+  table.push_back(command(add_montecarlo_command, run_montecarlo));
+  table.push_back(command(add_merge_command, run_merge));
+  return table;
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"aerobat: aerodynamics and nonlinear control of aerobatic fixed-wing aircraft", "aerobat"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("aerobat ") + AEROBAT_VERSION);
-  SweepArgs sweep;
-  add_sweep_command(app, sweep);
-  FitArgs fit;
-  add_fit_command(app, fit);
-  TrimArgs trim;
-  add_trim_command(app, trim);
-  ForcesArgs forces;
-  add_forces_command(app, forces);
-  BalanceArgs balance;
-  add_balance_command(app, balance);
-  ViewArgs view;
-  add_view_command(app, view);
-  SimulateArgs simulate;
-  add_simulate_command(app, simulate);
-  IdentifyArgs identify;
-  add_identify_command(app, identify);
-  ReportArgs report;
-  add_report_command(app, report);
-  CompareArgs compare;
-  add_compare_command(app, compare);
-  CriticalRateArgs critical_rate;
-  add_critical_rate_command(app, critical_rate);
-  CampaignMergeArgs campaign_merge;
-  add_campaign_merge_command(app, campaign_merge);
-  MonteCarloArgs montecarlo;
-  add_montecarlo_command(app, montecarlo);
-  MergeArgs merge;
-  add_merge_command(app, merge);
+  const std::vector<std::unique_ptr<Command>> commands = all_commands();
+  std::vector<std::pair<CLI::App*, const Command*>> subcommands;
+  for (const std::unique_ptr<Command>& c : commands) subcommands.emplace_back(c->add_to(app), c.get());
 
   // A mistyped subcommand ("aerobat swep") would otherwise be "A subcommand is required".
   if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
     io::yaml::Keys names;
-    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    for (const auto& [sub, c] : subcommands) names.push_back(sub->get_name());
     if (std::find(names.begin(), names.end(), args[0]) == names.end()) {
       std::string shown = args[0].substr(0, 60);
       for (char& ch : shown) ch = std::isprint(static_cast<unsigned char>(ch)) ? ch : '?';
@@ -76,33 +92,32 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     for (const CLI::App* sub : app.get_subcommands()) err << "run 'aerobat " << sub->get_name() << " --help' for usage\n";
     if (app.get_subcommands().empty()) err << "run 'aerobat --help' for usage\n";
     return 2;
-  }
-
-  try {
-    for (const CLI::App* sub : app.get_subcommands()) check_numbers_strictly(*sub);
-    if (app.got_subcommand("sweep")) return run_sweep(sweep, out, err);
-    if (app.got_subcommand("fit")) return run_fit(fit, out, err);
-    if (app.got_subcommand("trim")) return run_trim(trim, out, err);
-    if (app.got_subcommand("forces")) return run_forces(forces, out, err);
-    if (app.got_subcommand("balance")) return run_balance(balance, out, err);
-    if (app.got_subcommand("view")) return run_view(view, out, err);
-    if (app.got_subcommand("simulate")) return run_simulate(simulate, out, err);
-    if (app.got_subcommand("identify")) return run_identify(identify, out, err);
-    if (app.got_subcommand("report")) return run_report(report, out, err);
-    if (app.got_subcommand("compare")) return run_compare(compare, out, err);
-    if (app.got_subcommand("critical-rate")) return run_critical_rate(critical_rate, out, err);
-    if (app.got_subcommand("campaign-merge")) return run_campaign_merge(campaign_merge, out, err);
-    if (app.got_subcommand("montecarlo")) return run_montecarlo(montecarlo, out, err);
-    if (app.got_subcommand("montecarlo-merge")) return run_merge(merge, out, err);
   } catch (const InputError& e) {
+    // A name the library could not read while the options were bound (add_choice): one line, exit 1.
     err << "aerobat: error: " << e.what() << "\n";
     return 1;
-  } catch (const InternalError& e) {
-    err << "aerobat: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    err << "aerobat: internal error (please report): " << e.what() << "\n";
-    return 3;
+  }
+
+  for (const auto& [sub, c] : subcommands) {
+    if (!sub->parsed()) continue;
+    try {
+      check_numbers_strictly(*sub);
+      return c->run(out, err);
+    } catch (const InputError& e) {
+      const std::string option = option_of_field(*sub, e.field());
+      if (option == e.field()) {
+        err << "aerobat: error: " << e.what() << "\n";
+      } else {
+        err << "aerobat: error: " << InputError(e.file(), e.line(), option, e.problem(), e.value()).what() << "\n";
+      }
+      return 1;
+    } catch (const InternalError& e) {
+      err << "aerobat: " << e.what() << "\n";
+      return 3;
+    } catch (const std::exception& e) {
+      err << "aerobat: internal error (please report): " << e.what() << "\n";
+      return 3;
+    }
   }
   err << "aerobat: no command\n";
   return 2;

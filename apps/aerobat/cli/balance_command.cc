@@ -99,7 +99,7 @@ std::string yaml_text(const dynamics::BalanceReport& b, const std::vector<report
 
 }  // namespace
 
-void add_balance_command(CLI::App& app, BalanceArgs& a) {
+CLI::App* add_balance_command(CLI::App& app, BalanceArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "balance", "mass, CG, inertia, MAC, neutral point, static margin and trim moments on the finite-section model");
   cmd->add_option("planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
@@ -109,6 +109,7 @@ void add_balance_command(CLI::App& app, BalanceArgs& a) {
       ->check(CLI::Range(0.1, 200.0))
       ->capture_default_str();
   cmd->add_option("-o,--output", a.output, "also write the quantities to this file: .csv (quantity,value) or .yaml");
+  return cmd;
 }
 
 int run_balance(const BalanceArgs& a, std::ostream& out, std::ostream& err) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <ostream>
+#include <sstream>
 
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
@@ -35,20 +36,26 @@ double non_negative(double value, const std::string& flag) {
   return value;
 }
 
-void add_noise_options(CLI::App* cmd, NoiseArgs& n) {
-  cmd->add_option("--noise-position-m", n.position_m, "estimator noise: position standard deviation [m]")->capture_default_str();
-  cmd->add_option("--noise-velocity-mps", n.velocity_mps, "estimator noise: velocity standard deviation [m/s]")->capture_default_str();
-  cmd->add_option("--noise-attitude-deg", n.attitude_deg, "estimator noise: attitude standard deviation [deg]")->capture_default_str();
-  cmd->add_option("--noise-rate-radps", n.rate_radps, "estimator noise: body-rate standard deviation [rad/s]")->capture_default_str();
+/// The plants the critical rate factor is defined on: those with the finite-section model's w x p term.
+const io::NameTable<simulation::PlantKind>& finite_section_plant_names() {
+  static const io::NameTable<simulation::PlantKind> table = [] {
+    io::NameTable<simulation::PlantKind> out;
+    for (const auto& entry : simulation::plant_names()) {
+      if (entry.second == simulation::PlantKind::kFiniteSection || entry.second == simulation::PlantKind::kFiniteSectionNoWake) {
+        out.push_back(entry);
+      }
+    }
+    return out;
+  }();
+  return table;
 }
 
-simulation::EstimatorNoise to_noise(const NoiseArgs& n) {
-  simulation::EstimatorNoise e;
-  e.position_m = non_negative(n.position_m, "--noise-position-m");
-  e.velocity_mps = non_negative(n.velocity_mps, "--noise-velocity-mps");
-  e.attitude_rad = non_negative(n.attitude_deg, "--noise-attitude-deg") * math::kRadiansPerDegree;
-  e.rate_radps = non_negative(n.rate_radps, "--noise-rate-radps");
-  return e;
+/// The estimator noise's standard deviations must be finite and >= 0 (named by their options).
+void check_noise(const simulation::EstimatorNoise& n) {
+  non_negative(n.position_m, "--noise-position-m");
+  non_negative(n.velocity_mps, "--noise-velocity-mps");
+  non_negative(n.attitude_rad * math::kDegreesPerRadian, "--noise-attitude-deg");
+  non_negative(n.rate_radps, "--noise-rate-radps");
 }
 
 /// NaN (the default) leaves the scenario's duration; anything else must be a duration > 0 s that gives
@@ -82,56 +89,66 @@ void ensure_directory(const std::string& dir, const std::string& flag) {
 
 }  // namespace
 
-void add_compare_command(CLI::App& app, CompareArgs& a) {
+void add_noise_options(CLI::App& cmd, simulation::EstimatorNoise& n) {
+  cmd.add_option("--noise-position-m", n.position_m, "estimator noise: position standard deviation [m]")->capture_default_str();
+  cmd.add_option("--noise-velocity-mps", n.velocity_mps, "estimator noise: velocity standard deviation [m/s]")->capture_default_str();
+  add_degrees(cmd, "--noise-attitude-deg", n.attitude_rad, "estimator noise: attitude standard deviation [deg]");
+  cmd.add_option("--noise-rate-radps", n.rate_radps, "estimator noise: body-rate standard deviation [rad/s]")->capture_default_str();
+}
+
+CLI::App* add_compare_command(CLI::App& app, CompareArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "fly scenarios x look-up rules x plants x options with the simple-model controller; tabulate the metrics");
   cmd->add_option("scenarios", a.scenarios, "scenario files (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("--lookup", a.lookups, "look-up rules, comma-separated (default: each scenario's own)")
       ->delimiter(',')
       ->check(CLI::IsMember(control::lookup_rule_names()));
-  cmd->add_option("--plant", a.plants, "plants, comma-separated")
-      ->delimiter(',')
-      ->check(CLI::IsMember(io::names_of(simulation::plant_names())))
-      ->capture_default_str();
-  cmd->add_option("--option", a.options, "options, comma-separated: nominal, saturation, noise")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"nominal", "saturation", "noise"}))
-      ->capture_default_str();
-  cmd->add_option("--moment", a.moments,
-                  "moment premises, comma-separated: net (the thesis's: the surfaces cancel the airframe's moment), "
-                  "airframe_unmodelled (default: each scenario's own)")
-      ->delimiter(',')
-      ->check(CLI::IsMember(io::names_of(dynamics::moment_premise_names())));
-  cmd->add_option("--max-moment-Nm", a.max_moment_Nm, "saturation: limit of each body-moment component [N m]")
-      ->capture_default_str();
-  cmd->add_option("--inertia-scale", a.inertia_scale, "aircraft variants: inertia tensor multipliers, comma-separated")
+  add_choices(*cmd, "--plant", a.plants, simulation::plant_names(), "plants, comma-separated");
+  add_choices(*cmd, "--option", a.options, simulation::compare_option_names(),
+              "options, comma-separated: nominal, saturation, noise");
+  add_choices(*cmd, "--moment", a.moments, dynamics::moment_premise_names(),
+              "moment premises, comma-separated: net (the thesis's: the surfaces cancel the airframe's moment), "
+              "airframe_unmodelled (default: each scenario's own)");
+  cmd->add_option_function<double>(
+         "--max-moment-Nm",
+         [&a](double limit) {
+           if (!(std::isfinite(limit) && limit > 0.0)) {
+             throw InputError("", 0, "--max-moment-Nm", "must be a finite moment > 0 N m", std::to_string(limit));
+           }
+           a.settings.max_moment_B_Nm = Eigen::Vector3d::Constant(limit);
+         },
+         "saturation: limit of each body-moment component [N m]")
+      ->default_str((std::ostringstream() << a.settings.max_moment_B_Nm.x()).str());
+  simulation::VariantGrid& grid = a.grid;
+  cmd->add_option("--inertia-scale", grid.inertia_scale, "aircraft variants: inertia tensor multipliers, comma-separated")
       ->delimiter(',');
-  cmd->add_option("--cg-shift-m", a.cg_shift_x_m,
+  cmd->add_option("--cg-shift-m", grid.cg_shift_x_m,
                   "aircraft variants: CG shifts along x_B (negative: aft), inertia about the CG unchanged [m]")
       ->delimiter(',');
-  cmd->add_option("--static-margin", a.static_margin_mac,
+  cmd->add_option("--static-margin", grid.static_margin_mac,
                   "aircraft variants: CG moved to these static margins (fractions of the MAC, from the finite-section "
                   "model's neutral point), inertia about the CG unchanged")
       ->delimiter(',');
-  cmd->add_option("--rate-factor-in-wash", a.rate_factor_in_wash, "finite-section plant: w x p factors in the wash [0, 1]")
+  cmd->add_option("--rate-factor-in-wash", grid.rate_factor_in_wash, "finite-section plant: w x p factors in the wash [0, 1]")
       ->delimiter(',');
-  cmd->add_option("--rate-factor-out-of-wash", a.rate_factor_out_of_wash,
+  cmd->add_option("--rate-factor-out-of-wash", grid.rate_factor_out_of_wash,
                   "finite-section plant: w x p factors outside the wash [0, 1]")
       ->delimiter(',');
-  cmd->add_option("--angular-acceleration-gain", a.angular_acceleration_gain,
+  cmd->add_option("--angular-acceleration-gain", grid.angular_acceleration_gain,
                   "gain margins: multipliers of the commanded angular acceleration")
       ->delimiter(',');
-  cmd->add_option("--k-psi-scale", a.k_psi_scale, "gain scan: multipliers of each scenario's k_psi")->delimiter(',');
-  cmd->add_option("--c-psi-scale", a.c_psi_scale, "gain scan: multipliers of each scenario's c_psi")->delimiter(',');
+  cmd->add_option("--k-psi-scale", grid.k_psi_scale, "gain scan: multipliers of each scenario's k_psi")->delimiter(',');
+  cmd->add_option("--c-psi-scale", grid.c_psi_scale, "gain scan: multipliers of each scenario's c_psi")->delimiter(',');
   cmd->add_option("--planform", a.planform, "fly every scenario on this planform instead of its own");
   cmd->add_option("--shard", a.shard, "run only shard i of n (1-based) of the cases; join with campaign-merge")
       ->capture_default_str();
-  add_noise_options(cmd, a.noise);
+  add_noise_options(*cmd, a.settings.noise);
   cmd->add_option("--duration-s", a.duration_s, "fly every scenario for this long instead of its own duration [s]");
   cmd->add_option("--log-every", a.log_every, "write every n-th step to each run's log")->capture_default_str()->check(CLI::Range(1, 1000000));
   cmd->add_flag("--no-logs", a.no_logs, "write the metrics only");
   cmd->add_option("--threads", a.threads, "threads (0: one per core)")->capture_default_str()->check(CLI::Range(0u, kMaxThreads));
   cmd->add_option("-o,--output", a.output, "output directory: metrics.csv, metrics.md, logs/")->required();
+  return cmd;
 }
 
 int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
@@ -139,31 +156,10 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<std::string> inputs = a.scenarios;
   if (!a.planform.empty()) inputs.push_back(a.planform);
   io::check_output_directory(a.output, "--output", inputs);
-  simulation::CompareSettings settings;
-  const double limit = a.max_moment_Nm;
-  if (!(std::isfinite(limit) && limit > 0.0)) {
-    throw InputError("", 0, "--max-moment-Nm", "must be a finite moment > 0 N m", std::to_string(limit));
-  }
-  settings.max_moment_B_Nm = Eigen::Vector3d::Constant(limit);
-  settings.noise = to_noise(a.noise);
+  check_noise(a.settings.noise);
   std::vector<simulation::Scenario> scenarios = load_scenarios(a.scenarios, a.planform, a.duration_s);
-  std::vector<simulation::PlantKind> plants;
-  for (const std::string& p : a.plants) plants.push_back(simulation::parse_plant(p, "--plant"));
-  std::vector<simulation::CompareOption> options;
-  for (const std::string& o : a.options) options.push_back(simulation::parse_compare_option(o, "--option"));
-  std::vector<dynamics::MomentPremise> moments;
-  for (const std::string& m : a.moments) moments.push_back(simulation::parse_moment_premise(m, "--moment"));
-  simulation::VariantGrid grid;
-  grid.inertia_scale = a.inertia_scale;
-  grid.cg_shift_x_m = a.cg_shift_x_m;
-  grid.static_margin_mac = a.static_margin_mac;
-  grid.rate_factor_in_wash = a.rate_factor_in_wash;
-  grid.rate_factor_out_of_wash = a.rate_factor_out_of_wash;
-  grid.angular_acceleration_gain = a.angular_acceleration_gain;
-  grid.k_psi_scale = a.k_psi_scale;
-  grid.c_psi_scale = a.c_psi_scale;
   const std::vector<simulation::CompareCase> all_cases = simulation::expand_variants(
-      simulation::expand_comparison(scenarios, a.lookups, plants, moments, options, settings), grid);
+      simulation::expand_comparison(scenarios, a.lookups, a.plants, a.moments, a.options, a.settings), a.grid);
   const simulation::Shard shard = simulation::parse_shard(a.shard, "--shard");
   std::vector<std::string> labels;
   for (const auto& c : all_cases) labels.push_back(c.label() + "|" + c.scenario.planform_path);
@@ -215,50 +211,37 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-void add_critical_rate_command(CLI::App& app, CriticalRateArgs& a) {
+CLI::App* add_critical_rate_command(CLI::App& app, CriticalRateArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "critical-rate",
       "sweep the factor eps on the finite-section plant's w x p term; find where the simple-model controller stops tracking");
   cmd->add_option("scenarios", a.scenarios, "scenario files (YAML, docs/scenario-format.md)")->required();
-  cmd->add_option("--plant", a.plants, "finite-section plants, comma-separated")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"finite_section", "finite_section_no_wake"}))
-      ->capture_default_str();
-  cmd->add_option("--moment", a.moments, "moment premises, comma-separated: net, airframe_unmodelled")
-      ->delimiter(',')
-      ->check(CLI::IsMember(io::names_of(dynamics::moment_premise_names())))
-      ->capture_default_str();
-  cmd->add_option("--mask", a.masks, "strips whose w x p term eps scales: in_wash, out_of_wash, both")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"in_wash", "out_of_wash", "both"}))
-      ->capture_default_str();
-  cmd->add_option("--grid", a.grid, "coarse grid of factors, increasing in [0, 1]")->delimiter(',')->capture_default_str();
-  cmd->add_option("--tolerance", a.tolerance, "bisection tolerance on eps")->capture_default_str();
+  add_choices(*cmd, "--plant", a.plants, finite_section_plant_names(), "finite-section plants, comma-separated");
+  add_choices(*cmd, "--moment", a.moments, dynamics::moment_premise_names(),
+              "moment premises, comma-separated: net, airframe_unmodelled");
+  add_choices(*cmd, "--mask", a.masks, simulation::rate_term_mask_names(),
+              "strips whose w x p term eps scales: in_wash, out_of_wash, both");
+  cmd->add_option("--grid", a.spec.coarse_grid, "coarse grid of factors, increasing in [0, 1]")->delimiter(',')->capture_default_str();
+  cmd->add_option("--tolerance", a.spec.tolerance, "bisection tolerance on eps")->capture_default_str();
   cmd->add_option("--planform", a.planform, "fly every scenario on this planform instead of its own");
   cmd->add_option("--duration-s", a.duration_s, "fly every scenario for this long instead of its own duration [s]");
   cmd->add_option("--threads", a.threads, "threads (0: one per core)")->capture_default_str();
   cmd->add_option("--shard", a.shard, "run only shard i of n (1-based) of the series; join with campaign-merge")
       ->capture_default_str();
   cmd->add_option("-o,--output", a.output, "output directory: critical.csv, critical.md, points.csv")->required();
+  return cmd;
 }
 
 int run_critical_rate(const CriticalRateArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<std::string> inputs = a.scenarios;
   if (!a.planform.empty()) inputs.push_back(a.planform);
   io::check_output_directory(a.output, "--output", inputs);
-  simulation::CriticalRateSpec spec;
-  spec.coarse_grid = a.grid;
-  spec.tolerance = a.tolerance;
+  const simulation::CriticalRateSpec& spec = a.spec;
   spec.validate();
   const std::vector<simulation::Scenario> scenarios = load_scenarios(a.scenarios, a.planform, a.duration_s);
-  std::vector<simulation::PlantKind> plants;
-  for (const std::string& p : a.plants) plants.push_back(simulation::parse_plant(p, "--plant"));
-  std::vector<dynamics::MomentPremise> moments;
-  for (const std::string& m : a.moments) moments.push_back(simulation::parse_moment_premise(m, "--moment"));
-  std::vector<simulation::RateTermMask> masks;
-  for (const std::string& m : a.masks) masks.push_back(simulation::parse_rate_term_mask(m, "--mask"));
   const std::vector<simulation::CriticalRateSeries> all_series = simulation::expand_critical_rate(
-      simulation::expand_comparison(scenarios, {}, plants, moments, {simulation::CompareOption::kNominal}, {}), masks);
+      simulation::expand_comparison(scenarios, {}, a.plants, a.moments, {simulation::CompareOption::kNominal}, {}),
+      a.masks);
   const simulation::Shard shard = simulation::parse_shard(a.shard, "--shard");
   std::vector<std::string> labels;
   for (const auto& s : all_series) {
@@ -296,11 +279,12 @@ int run_critical_rate(const CriticalRateArgs& a, std::ostream& out, std::ostream
   return 0;
 }
 
-void add_campaign_merge_command(CLI::App& app, CampaignMergeArgs& a) {
+CLI::App* add_campaign_merge_command(CLI::App& app, CampaignMergeArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "campaign-merge", "join the shard directories of 'compare --shard' or 'critical-rate --shard' into the whole campaign's");
   cmd->add_option("shards", a.shards, "the shards' output directories")->required();
   cmd->add_option("-o,--output", a.output, "output directory (the same files the unsharded run writes)")->required();
+  return cmd;
 }
 
 int run_campaign_merge(const CampaignMergeArgs& a, std::ostream& out, std::ostream&) {
@@ -325,33 +309,35 @@ int run_campaign_merge(const CampaignMergeArgs& a, std::ostream& out, std::ostre
   return 0;
 }
 
-void add_montecarlo_command(CLI::App& app, MonteCarloArgs& a) {
+CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "montecarlo", "seeded Monte Carlo of a scenario: random initial, parameter and sensor errors; success rates");
   cmd->add_option("scenario", a.scenario, "scenario file (YAML)")->required();
-  cmd->add_option("-n,--runs", a.runs, "number of runs in the whole campaign")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--seed", a.seed, "campaign seed")->capture_default_str();
+  simulation::MonteCarloSpec& spec = a.spec;
+  cmd->add_option("-n,--runs", spec.runs, "number of runs in the whole campaign")->capture_default_str()->check(CLI::Range(1, 10000000));
+  cmd->add_option("--seed", spec.seed, "campaign seed")->capture_default_str();
   cmd->add_option("--shard", a.shard, "run only shard i of n (1-based), e.g. for a job array; merge with montecarlo-merge")
       ->capture_default_str();
-  cmd->add_option("--position-error-m", a.position_error_m, "largest initial position error [m]")->capture_default_str();
-  cmd->add_option("--velocity-error-mps", a.velocity_error_mps, "largest initial velocity error [m/s]")->capture_default_str();
-  cmd->add_option("--attitude-error-deg", a.attitude_error_deg, "largest initial attitude error [deg]")->capture_default_str();
-  cmd->add_option("--k-error-percent", a.k_error_percent, "plant's k_h, k_hp, k_v, k_vp within +-this [%]")->capture_default_str();
-  cmd->add_option("--mass-error-percent", a.mass_error_percent, "plant's mass within +-this [%]")->capture_default_str();
-  cmd->add_option("--inertia-error-percent", a.inertia_error_percent, "plant's inertia within +-this [%]")->capture_default_str();
-  add_noise_options(cmd, a.noise);
+  cmd->add_option("--position-error-m", spec.max_position_error_m, "largest initial position error [m]")->capture_default_str();
+  cmd->add_option("--velocity-error-mps", spec.max_velocity_error_mps, "largest initial velocity error [m/s]")->capture_default_str();
+  add_degrees(*cmd, "--attitude-error-deg", spec.max_attitude_error_rad, "largest initial attitude error [deg]");
+  add_percent(*cmd, "--k-error-percent", spec.k_fraction, "plant's k_h, k_hp, k_v, k_vp within +-this [%]");
+  add_percent(*cmd, "--mass-error-percent", spec.mass_fraction, "plant's mass within +-this [%]");
+  add_percent(*cmd, "--inertia-error-percent", spec.inertia_fraction, "plant's inertia within +-this [%]");
+  add_noise_options(*cmd, spec.noise);
   cmd->add_flag("--no-noise", a.no_noise, "no estimator noise");
   cmd->add_flag("--resume", a.resume,
                 "do nothing if the output already holds this shard of this campaign, complete (resuming a killed job array)");
-  cmd->add_option("--success-error-m", a.success_error_m, "success: position error below this after the transient [m]")
+  cmd->add_option("--success-error-m", spec.success_position_error_m,
+                  "success: position error below this after the transient [m]")
       ->capture_default_str();
   cmd->add_option("--duration-s", a.duration_s, "fly for this long instead of the scenario's duration [s]");
-  cmd->add_option("--plant", a.plant, "override the plant")
-      ->check(CLI::IsMember(io::names_of(simulation::plant_names())));
+  add_choice(*cmd, "--plant", a.plant, simulation::plant_names(), "override the plant");
   cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember(control::lookup_rule_names()));
   cmd->add_option("--threads", a.threads, "threads (0: one per core)")->capture_default_str()->check(CLI::Range(0u, kMaxThreads));
   cmd->add_option("-o,--output", a.output, "runs file (CSV, one row per run)")->required();
   cmd->add_option("--summary", a.summary, "also write the summary (Markdown) here");
+  return cmd;
 }
 
 namespace {
@@ -374,27 +360,27 @@ int run_montecarlo(const MonteCarloArgs& a, std::ostream& out, std::ostream& err
   io::check_output_file(a.summary, "--summary", {a.scenario, a.output});
   simulation::Scenario scenario = simulation::load_scenario(a.scenario);
   io::check_output_file(a.output, "--output", {scenario.planform_path, scenario.coefficients_path});
-  if (!a.plant.empty()) scenario.plant = simulation::parse_plant(a.plant, "--plant");
+  if (a.plant) scenario.plant = *a.plant;
   if (!a.lookup.empty()) scenario.lookup = a.lookup;
   apply_duration(scenario, a.duration_s, "--duration-s");
-  simulation::MonteCarloSpec spec;
-  spec.runs = a.runs;
-  spec.seed = a.seed;
-  spec.max_position_error_m = non_negative(a.position_error_m, "--position-error-m");
-  spec.max_velocity_error_mps = non_negative(a.velocity_error_mps, "--velocity-error-mps");
-  spec.max_attitude_error_rad = non_negative(a.attitude_error_deg, "--attitude-error-deg") * math::kRadiansPerDegree;
-  auto fraction = [](double percent, const std::string& flag) {
-    if (!(non_negative(percent, flag) < 100.0)) throw InputError("", 0, flag, "must be < 100 %", std::to_string(percent));
-    return percent / 100.0;
+  simulation::MonteCarloSpec spec = a.spec;
+  non_negative(spec.max_position_error_m, "--position-error-m");
+  non_negative(spec.max_velocity_error_mps, "--velocity-error-mps");
+  non_negative(spec.max_attitude_error_rad * math::kDegreesPerRadian, "--attitude-error-deg");
+  const auto below_one = [](double fraction, const std::string& flag) {
+    if (!(non_negative(fraction * 100.0, flag) < 100.0)) {
+      throw InputError("", 0, flag, "must be < 100 %", std::to_string(fraction * 100.0));
+    }
   };
-  spec.k_fraction = fraction(a.k_error_percent, "--k-error-percent");
-  spec.mass_fraction = fraction(a.mass_error_percent, "--mass-error-percent");
-  spec.inertia_fraction = fraction(a.inertia_error_percent, "--inertia-error-percent");
-  spec.noise = a.no_noise ? simulation::EstimatorNoise{0, 0, 0, 0, 1} : to_noise(a.noise);
-  if (!(std::isfinite(a.success_error_m) && a.success_error_m > 0.0)) {
-    throw InputError("", 0, "--success-error-m", "must be a finite distance > 0 m", std::to_string(a.success_error_m));
+  below_one(spec.k_fraction, "--k-error-percent");
+  below_one(spec.mass_fraction, "--mass-error-percent");
+  below_one(spec.inertia_fraction, "--inertia-error-percent");
+  check_noise(spec.noise);
+  if (a.no_noise) spec.noise = simulation::EstimatorNoise{0, 0, 0, 0, 1};
+  if (!(std::isfinite(spec.success_position_error_m) && spec.success_position_error_m > 0.0)) {
+    throw InputError("", 0, "--success-error-m", "must be a finite distance > 0 m",
+                     std::to_string(spec.success_position_error_m));
   }
-  spec.success_position_error_m = a.success_error_m;
   const simulation::Shard shard = simulation::parse_shard(a.shard, "--shard");
   if (shard.count > spec.runs) {
     throw InputError("", 0, "--shard", "more shards than runs (" + std::to_string(spec.runs) + "): a shard would be empty",
@@ -434,12 +420,13 @@ int run_montecarlo(const MonteCarloArgs& a, std::ostream& out, std::ostream& err
   return 0;
 }
 
-void add_merge_command(CLI::App& app, MergeArgs& a) {
+CLI::App* add_merge_command(CLI::App& app, MergeArgs& a) {
   CLI::App* cmd = app.add_subcommand("montecarlo-merge",
                                      "merge the runs files of a sharded Monte Carlo campaign into the whole campaign's");
   cmd->add_option("shards", a.shards, "runs files written by 'aerobat montecarlo --shard i/n'")->required();
   cmd->add_option("-o,--output", a.output, "merged runs file")->required();
   cmd->add_option("--summary", a.summary, "also write the summary (Markdown) here");
+  return cmd;
 }
 
 int run_merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {

@@ -5,12 +5,23 @@
 
 #include <cmath>
 #include <iosfwd>
+#include <memory>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "aerobat/aero/sweep.h"
+#include "aerobat/dynamics/aero_model.h"
+#include "aerobat/dynamics/vehicle.h"
+#include "aerobat/identification/identify.h"
 #include "aerobat/io/names.h"
+#include "aerobat/simulation/compare.h"
+#include "aerobat/simulation/critical_rate.h"
+#include "aerobat/simulation/log_reader.h"
+#include "aerobat/simulation/monte_carlo.h"
 #include "aerobat/simulation/scenario.h"
+#include "aerobat/viz/replay.h"
 
 namespace aerobat::cli {
 
@@ -24,15 +35,73 @@ constexpr unsigned kMaxThreads = 1024;
 /// @throws InputError naming the option and the text
 void check_numbers_strictly(const CLI::App& command);
 
-/// Options shared by the commands that run the lifting line.
+/// An option whose value is one name of an enum's table (io/names.h), bound to the library's own field:
+/// the choices, the check and the default shown in --help all come from the table.
+template <typename E>
+CLI::Option* add_choice(CLI::App& cmd, const std::string& name, E& value, const io::NameTable<E>& table,
+                        const std::string& help) {
+  const std::string option = name.substr(name.rfind(',') + 1);
+  return cmd
+      .add_option_function<std::string>(
+          name, [&value, &table, option](const std::string& text) { value = io::parse_name(table, text, option, "name"); },
+          help)
+      ->check(CLI::IsMember(io::names_of(table)))
+      ->default_str(io::name_of(table, value));
+}
+
+/// The same for a field that is unset unless given (the library then takes its own default).
+template <typename E>
+CLI::Option* add_choice(CLI::App& cmd, const std::string& name, std::optional<E>& value, const io::NameTable<E>& table,
+                        const std::string& help) {
+  const std::string option = name.substr(name.rfind(',') + 1);
+  return cmd
+      .add_option_function<std::string>(
+          name, [&value, &table, option](const std::string& text) { value = io::parse_name(table, text, option, "name"); },
+          help)
+      ->check(CLI::IsMember(io::names_of(table)));
+}
+
+/// A comma-separated list of an enum's names, bound to the library's list of values (the default shown
+/// is the list as it stands).
+template <typename E>
+CLI::Option* add_choices(CLI::App& cmd, const std::string& name, std::vector<E>& values, const io::NameTable<E>& table,
+                         const std::string& help) {
+  const std::string option = name.substr(name.rfind(',') + 1);
+  std::string shown;
+  for (E v : values) shown += (shown.empty() ? "" : ",") + io::name_of(table, v);
+  return cmd
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [&values, &table, option](const std::vector<std::string>& texts) {
+            values.clear();
+            for (const std::string& text : texts) values.push_back(io::parse_name(table, text, option, "name"));
+          },
+          help)
+      ->delimiter(',')
+      ->check(CLI::IsMember(io::names_of(table)))
+      ->default_str(shown);
+}
+
+/// An angle given in degrees bound to a library field in radians (value * kRadiansPerDegree); --help
+/// shows the field's default in degrees.
+CLI::Option* add_degrees(CLI::App& cmd, const std::string& name, double& field_rad, const std::string& help);
+/// A fraction given in per cent bound to a library field that holds the fraction (value / 100); --help
+/// shows the field's default in per cent.
+CLI::Option* add_percent(CLI::App& cmd, const std::string& name, double& field_fraction, const std::string& help);
+
+/// Every value of an enum's table, in the table's order (a list option's default "all").
+template <typename E>
+std::vector<E> all_values(const io::NameTable<E>& table) {
+  std::vector<E> out;
+  for (const auto& entry : table) out.push_back(entry.second);
+  return out;
+}
+
+/// Options shared by the commands that run the lifting line: the library's sweep choices, bound as they are.
 struct LiftingLineArgs {
   std::string planform;
   std::string alpha = "0:90:1";
-  std::string solver = "newton";
-  std::string section_law;  ///< "" = the planform's
-  std::string lifting_line;  ///< "" = the planform's (merged or multi_surface)
-  int stations = 0;         ///< 0 = the planform's
-  int fourier_terms = 0;    ///< 0 = the planform's
+  aero::SweepChoices choices;
   std::string output;       ///< "" = default for the command
   bool strict = false;
 };
@@ -45,12 +114,12 @@ struct SweepArgs : LiftingLineArgs {
 
 struct FitArgs : LiftingLineArgs {};
 
-/// Options of the commands that build the flight models.
+/// Options of the commands that build the flight models: the library's vehicle and strip-model options.
 struct ModelArgs {
   std::string planform;
   std::string coefficients;  ///< "" = fit in memory with the planform's settings
-  std::string wake = "static";
-  std::string slipstream = "thesis_cylinder";  ///< finite-section plant: thesis_cylinder or momentum
+  dynamics::VehicleOptions vehicle;               ///< --wake
+  dynamics::FiniteSectionOptions finite_section;  ///< --slipstream
   std::string output;
 };
 
@@ -77,14 +146,14 @@ struct BalanceArgs {
 struct SimulateArgs {
   std::string scenario;
   std::string output;  ///< "" = <scenario name>.csv in the current directory
-  std::string plant, lookup;  ///< overrides of the scenario's
+  std::optional<simulation::PlantKind> plant;  ///< override of the scenario's
+  std::string lookup;                          ///< override of the scenario's ("" = its own)
   bool no_log = false;
 };
 
 struct ViewArgs {
   std::string log, planform, output;
-  double max_frame_rate_hz = 100.0;
-  std::string title;
+  viz::ReplayOptions options;
 };
 
 /// Options of `aerobat report` (docs/report.md).
@@ -101,31 +170,22 @@ struct ReportArgs {
 
 struct IdentifyArgs {
   std::string log, planform, output, summary;
-  bool thrust_gain = false, damping = false, equation_error_only = false, dense = false, drop_nan = false;
-  bool rotation_from_log = false;
-  double node_interval_s = 0.5;
-  std::string loss = "huber";
-  double sigma_position_m = 0.01, sigma_attitude_rad = 0.005, sigma_velocity_mps = 0.02, sigma_rate_radps = 0.01;
-  int threads = 1;
-  int max_iterations = 100;
+  identification::IdentifyOptions options;
+  simulation::LogReadOptions read;  ///< --drop-nan
 };
 
-/// Estimator noise for the "noise" option of compare and for Monte Carlo (standard deviations).
-struct NoiseArgs {
-  double position_m = 0.01, velocity_mps = 0.05, attitude_deg = 0.5, rate_radps = 0.02;
-};
+/// Binds the estimator noise's standard deviations to --noise-* options (attitude in degrees).
+void add_noise_options(CLI::App& cmd, simulation::EstimatorNoise& noise);
 
 struct CompareArgs {
-  std::vector<std::string> scenarios, lookups, plants = io::names_of(simulation::plant_names());
-  std::vector<std::string> options{"nominal", "saturation", "noise"};
-  std::vector<std::string> moments;  ///< empty: each scenario's own premise
-  /// The fidelity campaigns' dimensions (simulation::VariantGrid); empty: each scenario's own value.
-  std::vector<double> inertia_scale, cg_shift_x_m, static_margin_mac, rate_factor_in_wash, rate_factor_out_of_wash,
-      angular_acceleration_gain, k_psi_scale, c_psi_scale;
+  std::vector<std::string> scenarios, lookups;
+  std::vector<simulation::PlantKind> plants = all_values(simulation::plant_names());
+  std::vector<simulation::CompareOption> options = all_values(simulation::compare_option_names());
+  std::vector<dynamics::MomentPremise> moments;  ///< empty: each scenario's own premise
+  simulation::VariantGrid grid;                  ///< empty lists: each scenario's own value
+  simulation::CompareSettings settings;          ///< --max-moment-Nm, --noise-*
   std::string planform;  ///< replaces every scenario's planform when not empty
   std::string shard = "1/1";
-  double max_moment_Nm = 0.1;
-  NoiseArgs noise;
   double duration_s = std::nan("");  ///< NaN (not given): each scenario's own
   int log_every = 10;
   bool no_logs = false;
@@ -134,10 +194,13 @@ struct CompareArgs {
 };
 
 struct CriticalRateArgs {
-  std::vector<std::string> scenarios, plants{"finite_section", "finite_section_no_wake"}, moments{"net"},
-      masks{"in_wash", "out_of_wash", "both"};
-  std::vector<double> grid{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
-  double tolerance = 0.01, duration_s = std::nan("");  ///< NaN (not given): each scenario's own
+  std::vector<std::string> scenarios;
+  std::vector<simulation::PlantKind> plants{simulation::PlantKind::kFiniteSection,
+                                            simulation::PlantKind::kFiniteSectionNoWake};
+  std::vector<dynamics::MomentPremise> moments{dynamics::MomentPremise::kNet};
+  std::vector<simulation::RateTermMask> masks = all_values(simulation::rate_term_mask_names());
+  simulation::CriticalRateSpec spec;  ///< --grid, --tolerance
+  double duration_s = std::nan("");  ///< NaN (not given): each scenario's own
   std::string planform, output, shard = "1/1";
   unsigned threads = 0;
 };
@@ -148,15 +211,13 @@ struct CampaignMergeArgs {
 };
 
 struct MonteCarloArgs {
-  std::string scenario, output, summary, shard = "1/1", plant, lookup;
-  std::size_t runs = 100;
-  std::uint64_t seed = 1;
-  double position_error_m = 0.5, velocity_error_mps = 0.5, attitude_error_deg = 20.0;
-  double k_error_percent = 10.0, mass_error_percent = 5.0, inertia_error_percent = 10.0;
-  NoiseArgs noise;
+  std::string scenario, output, summary, shard = "1/1";
+  std::optional<simulation::PlantKind> plant;  ///< override of the scenario's
+  std::string lookup;                          ///< override of the scenario's ("" = its own)
+  simulation::MonteCarloSpec spec;
   bool no_noise = false;
   bool resume = false;  ///< skip the run if the output already holds this shard of this campaign, complete
-  double success_error_m = 0.5, duration_s = std::nan("");  ///< NaN (not given): the scenario's
+  double duration_s = std::nan("");  ///< NaN (not given): the scenario's
   unsigned threads = 0;
 };
 
@@ -165,33 +226,62 @@ struct MergeArgs {
   std::string output, summary;
 };
 
-void add_compare_command(CLI::App& app, CompareArgs& args);
+CLI::App* add_compare_command(CLI::App& app, CompareArgs& args);
 int run_compare(const CompareArgs& args, std::ostream& out, std::ostream& err);
-void add_critical_rate_command(CLI::App& app, CriticalRateArgs& args);
+CLI::App* add_critical_rate_command(CLI::App& app, CriticalRateArgs& args);
 int run_critical_rate(const CriticalRateArgs& args, std::ostream& out, std::ostream& err);
-void add_campaign_merge_command(CLI::App& app, CampaignMergeArgs& args);
+CLI::App* add_campaign_merge_command(CLI::App& app, CampaignMergeArgs& args);
 int run_campaign_merge(const CampaignMergeArgs& args, std::ostream& out, std::ostream& err);
-void add_montecarlo_command(CLI::App& app, MonteCarloArgs& args);
+CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloArgs& args);
 int run_montecarlo(const MonteCarloArgs& args, std::ostream& out, std::ostream& err);
-void add_merge_command(CLI::App& app, MergeArgs& args);
+CLI::App* add_merge_command(CLI::App& app, MergeArgs& args);
 int run_merge(const MergeArgs& args, std::ostream& out, std::ostream& err);
-void add_report_command(CLI::App& app, ReportArgs& args);
+CLI::App* add_report_command(CLI::App& app, ReportArgs& args);
 int run_report(const ReportArgs& args, std::ostream& out, std::ostream& err);
-void add_identify_command(CLI::App& app, IdentifyArgs& args);
+CLI::App* add_identify_command(CLI::App& app, IdentifyArgs& args);
 int run_identify(const IdentifyArgs& args, std::ostream& out, std::ostream& err);
-void add_simulate_command(CLI::App& app, SimulateArgs& args);
+CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args);
 int run_simulate(const SimulateArgs& args, std::ostream& out, std::ostream& err);
-void add_sweep_command(CLI::App& app, SweepArgs& args);
-void add_fit_command(CLI::App& app, FitArgs& args);
-void add_trim_command(CLI::App& app, TrimArgs& args);
-void add_forces_command(CLI::App& app, ForcesArgs& args);
+CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args);
+CLI::App* add_fit_command(CLI::App& app, FitArgs& args);
+CLI::App* add_trim_command(CLI::App& app, TrimArgs& args);
+CLI::App* add_forces_command(CLI::App& app, ForcesArgs& args);
 int run_sweep(const SweepArgs& args, std::ostream& out, std::ostream& err);
 int run_trim(const TrimArgs& args, std::ostream& out, std::ostream& err);
 int run_forces(const ForcesArgs& args, std::ostream& out, std::ostream& err);
 int run_fit(const FitArgs& args, std::ostream& out, std::ostream& err);
-void add_balance_command(CLI::App& app, BalanceArgs& args);
+CLI::App* add_balance_command(CLI::App& app, BalanceArgs& args);
 int run_balance(const BalanceArgs& args, std::ostream& out, std::ostream& err);
-void add_view_command(CLI::App& app, ViewArgs& args);
+CLI::App* add_view_command(CLI::App& app, ViewArgs& args);
 int run_view(const ViewArgs& args, std::ostream& out, std::ostream& err);
+
+/// One subcommand: its arguments, the function that binds them to its options and the one that runs it.
+class Command {
+ public:
+  virtual ~Command() = default;
+  /// Adds the subcommand and its options, bound to this command's arguments, to `app`.
+  virtual CLI::App* add_to(CLI::App& app) = 0;
+  /// Runs the command on the parsed arguments; returns the exit code (app.h).
+  virtual int run(std::ostream& out, std::ostream& err) const = 0;
+};
+
+/// A Command of the arguments `Args`, from its add_ and run_ functions above.
+template <typename Args>
+class CommandOf final : public Command {
+ public:
+  using Add = CLI::App* (*)(CLI::App&, Args&);
+  using Run = int (*)(const Args&, std::ostream&, std::ostream&);
+  CommandOf(Add add_function, Run run_function) : add_(add_function), run_(run_function) {}
+  CLI::App* add_to(CLI::App& app) override { return add_(app, args_); }
+  int run(std::ostream& out, std::ostream& err) const override { return run_(args_, out, err); }
+
+ private:
+  Add add_;
+  Run run_;
+  Args args_;
+};
+
+/// Every command of the program, in the order `aerobat --help` lists them: the one table of commands.
+std::vector<std::unique_ptr<Command>> all_commands();
 
 }  // namespace aerobat::cli

@@ -29,14 +29,11 @@ void add_model_options(CLI::App& cmd, ModelArgs& a) {
   cmd.add_option("planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
   cmd.add_option("--coefficients", a.coefficients,
                  "coefficients file from 'aerobat fit' (default: fit the planform in memory)");
-  cmd.add_option("--wake", a.wake, "propeller wake: static (thesis eq. 2.13) or momentum (free-stream corrected)")
-      ->check(CLI::IsMember(io::names_of(dynamics::wake_model_names())))
-      ->capture_default_str();
-  cmd.add_option("--slipstream", a.slipstream,
-                 "finite-section plant's wake on the strips: thesis_cylinder (far-wake speed, disc radius) or "
-                 "momentum (developing, contracting jet)")
-      ->check(CLI::IsMember(io::names_of(dynamics::slipstream_names())))
-      ->capture_default_str();
+  add_choice(cmd, "--wake", a.vehicle.wake, dynamics::wake_model_names(),
+             "propeller wake: static (thesis eq. 2.13) or momentum (free-stream corrected)");
+  add_choice(cmd, "--slipstream", a.finite_section.slipstream, dynamics::slipstream_names(),
+             "finite-section plant's wake on the strips: thesis_cylinder (far-wake speed, disc radius) or "
+             "momentum (developing, contracting jet)");
   cmd.add_option("-o,--output", a.output, "output CSV file (default: standard output)");
 }
 
@@ -46,7 +43,7 @@ struct Models {
   aero::AerodynamicConstants constants;
   std::string source;
   dynamics::VehicleOptions options;
-  dynamics::SlipstreamModel slipstream = dynamics::SlipstreamModel::kThesisCylinder;
+  dynamics::FiniteSectionOptions finite_section;
 };
 
 Models load_models(const ModelArgs& a) {
@@ -62,8 +59,8 @@ Models load_models(const ModelArgs& a) {
     m.source = a.coefficients;
   }
   dynamics::resolve_mass_study(m.planform, m.constants);  // a study moves the CG (balance.h)
-  m.options.wake = io::parse_name(dynamics::wake_model_names(), a.wake, "--wake", "wake model");
-  m.slipstream = dynamics::parse_slipstream(a.slipstream, "--slipstream");
+  m.options = a.vehicle;
+  m.finite_section = a.finite_section;
   return m;
 }
 
@@ -72,10 +69,9 @@ dynamics::Vehicle make_vehicle(const Models& m, std::shared_ptr<const dynamics::
 }
 
 std::shared_ptr<const dynamics::AeroModel> finite_section(const Models& m, bool omega, bool wake) {
-  dynamics::FiniteSectionOptions o;
+  dynamics::FiniteSectionOptions o = m.finite_section;
   o.angular_velocity_term = omega;
   o.wake_term = wake;
-  o.slipstream = m.slipstream;
   return std::make_shared<dynamics::FiniteSectionModel>(
       m.constants, m.planform.mass ? m.planform.mass->cg_B_m : Eigen::Vector3d::Zero(), o,
       m.planform.propeller ? &*m.planform.propeller : nullptr);
@@ -91,10 +87,11 @@ void emit(const std::string& csv, const std::string& output, std::ostream& out) 
 
 }  // namespace
 
-void add_trim_command(CLI::App& app, TrimArgs& a) {
+CLI::App* add_trim_command(CLI::App& app, TrimArgs& a) {
   CLI::App* cmd = app.add_subcommand("trim", "level-flight and hover trims of the simple and finite-section models");
   add_model_options(*cmd, a);
   cmd->add_option("--speed", a.speed, "airspeeds in m/s, start:stop:step (0 = hover)")->capture_default_str();
+  return cmd;
 }
 
 int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
@@ -109,7 +106,7 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
          "moment_y_required_Nm,moment_z_required_Nm,iterations,note\n";
   std::ostringstream summary;
   summary << m.planform.name << ": trims with coefficients " << m.source << ", " << to_string(m.options.wake)
-         << " wake, " << to_string(m.slipstream) << " slipstream, weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
+         << " wake, " << to_string(m.finite_section.slipstream) << " slipstream, weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
   if (const std::string study = dynamics::study_label(m.planform); !study.empty()) summary << "  ** " << study << " **\n";
   for (const auto& [name, aero] : models) {
     const dynamics::Vehicle vehicle = make_vehicle(m, aero);
@@ -134,7 +131,7 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-void add_forces_command(CLI::App& app, ForcesArgs& a) {
+CLI::App* add_forces_command(CLI::App& app, ForcesArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "forces", "open-loop fidelity map: simple vs finite-section forces and moments over a grid of flow states");
   add_model_options(*cmd, a);
@@ -144,6 +141,7 @@ void add_forces_command(CLI::App& app, ForcesArgs& a) {
   cmd->add_option("--rate", a.rate, "body rates p, q, r in rad/s, start:stop:step (every combination)")
       ->capture_default_str();
   cmd->add_option("--thrust", a.thrust, "thrusts in N, start:stop:step")->capture_default_str();
+  return cmd;
 }
 
 int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
@@ -200,7 +198,7 @@ int run_forces(const ForcesArgs& a, std::ostream& out, std::ostream& err) {
   emit(csv, a.output, out);
   std::ostream& summary = a.output.empty() ? err : out;
   summary << m.planform.name << ": " << rows << " flow states at " << number(a.speed_mps)
-          << " m/s, coefficients " << m.source << ", " << to_string(m.slipstream) << " slipstream\n";
+          << " m/s, coefficients " << m.source << ", " << to_string(m.finite_section.slipstream) << " slipstream\n";
   if (!a.output.empty()) summary << "wrote " << a.output << "\n";
   return 0;
 }

@@ -14,29 +14,32 @@
 
 namespace aerobat::cli {
 
-void add_identify_command(CLI::App& app, IdentifyArgs& a) {
+CLI::App* add_identify_command(CLI::App& app, IdentifyArgs& a) {
   CLI::App* cmd = app.add_subcommand("identify", "identify k_h, k_hp, k_v, k_vp (and options) from a flight log");
   cmd->add_option("log", a.log, "flight log CSV (the format 'aerobat simulate' writes)")->required();
   cmd->add_option("--planform", a.planform, "planform file the log was flown with")->required();
   cmd->add_option("-o,--output", a.output, "coefficients file to write (default: <log stem>_identified.yaml)");
   cmd->add_option("--summary", a.summary, "also write the summary (estimates, standard errors, correlations) here");
-  cmd->add_flag("--thrust-gain", a.thrust_gain, "also estimate a thrust gain c_T (F_x = c_T T)");
-  cmd->add_flag("--damping", a.damping, "also estimate linear damping d_x, d_y, d_z [kg/s]");
-  cmd->add_flag("--equation-error-only", a.equation_error_only, "skip the output-error refinement");
-  cmd->add_flag("--rotation-from-log", a.rotation_from_log,
+  identification::IdentifyOptions& o = a.options;
+  cmd->add_flag("--thrust-gain", o.thrust_gain, "also estimate a thrust gain c_T (F_x = c_T T)");
+  cmd->add_flag("--damping", o.linear_damping, "also estimate linear damping d_x, d_y, d_z [kg/s]");
+  cmd->add_flag_callback("--equation-error-only", [&o] { o.output_error = false; }, "skip the output-error refinement");
+  cmd->add_flag("--rotation-from-log", o.rotation_from_log,
                 "output error on position and velocity only, attitude and rates from the log (for aircraft with aerodynamic moments the simple model lacks)");
-  cmd->add_flag("--dense", a.dense, "dense QR instead of sparse Cholesky (SuiteSparse) for output error");
-  cmd->add_flag("--drop-nan", a.drop_nan, "drop rows with NaN instead of failing (the count is reported)");
-  cmd->add_option("--node-interval", a.node_interval_s, "multiple-shooting node spacing [s]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--loss", a.loss, "huber (robust: bounds the pull of a bad row) or none (plain least squares)")->check(CLI::IsMember({"none", "huber"}))->capture_default_str();
-  cmd->add_option("--sigma-position", a.sigma_position_m, "position noise [m]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--sigma-attitude", a.sigma_attitude_rad, "attitude noise [rad]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--sigma-velocity", a.sigma_velocity_mps, "body velocity noise [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--sigma-rate", a.sigma_rate_radps, "body rate noise [rad/s]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--max-iterations", a.max_iterations, "output error: most Levenberg-Marquardt iterations")
+  cmd->add_flag_callback("--dense", [&o] { o.sparse = false; },
+                         "dense QR instead of sparse Cholesky (SuiteSparse) for output error");
+  cmd->add_flag("--drop-nan", a.read.drop_nan_rows, "drop rows with NaN instead of failing (the count is reported)");
+  cmd->add_option("--node-interval", o.node_interval_s, "multiple-shooting node spacing [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--loss", o.loss, "huber (robust: bounds the pull of a bad row) or none (plain least squares)")->check(CLI::IsMember({"none", "huber"}))->capture_default_str();
+  cmd->add_option("--sigma-position", o.sigma_position_m, "position noise [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-attitude", o.sigma_attitude_rad, "attitude noise [rad]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-velocity", o.sigma_velocity_mps, "body velocity noise [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--sigma-rate", o.sigma_rate_radps, "body rate noise [rad/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--max-iterations", o.max_iterations, "output error: most Levenberg-Marquardt iterations")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--threads", a.threads, "Ceres threads")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Ceres threads")->check(CLI::Range(1, 64))->capture_default_str();
+  return cmd;
 }
 
 int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
@@ -45,23 +48,8 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   io::check_output_file(path, "--output", {a.log, a.planform});
   io::check_output_file(a.summary, "--summary", {a.log, a.planform, path});
   const geometry::Planform planform = geometry::load_planform(a.planform);
-  identification::LogReadOptions read;
-  read.drop_nan_rows = a.drop_nan;
-  const identification::FlightLog log = identification::load_flight_log(a.log, read);
-  identification::IdentifyOptions o;
-  o.thrust_gain = a.thrust_gain;
-  o.linear_damping = a.damping;
-  o.output_error = !a.equation_error_only;
-  o.rotation_from_log = a.rotation_from_log;
-  o.sparse = !a.dense;
-  o.node_interval_s = a.node_interval_s;
-  o.loss = a.loss;
-  o.sigma_position_m = a.sigma_position_m;
-  o.sigma_attitude_rad = a.sigma_attitude_rad;
-  o.sigma_velocity_mps = a.sigma_velocity_mps;
-  o.sigma_rate_radps = a.sigma_rate_radps;
-  o.threads = a.threads;
-  o.max_iterations = a.max_iterations;
+  const identification::FlightLog log = identification::load_flight_log(a.log, a.read);
+  const identification::IdentifyOptions& o = a.options;
   const identification::IdentificationResult r = identification::identify(log, planform, o);
 
   std::ostringstream s;

@@ -24,19 +24,17 @@ void add_lifting_line_options(CLI::App& cmd, LiftingLineArgs& a) {
   cmd.add_option("planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
   cmd.add_option("--alpha", a.alpha, "angles of attack in degrees, start:stop:step (stop included) or one angle")
       ->capture_default_str();
-  cmd.add_option("--solver", a.solver, "newton (aerobat's, with resolution check) or thesis (algorithm A.1)")
-      ->check(CLI::IsMember({"newton", "thesis"}))
-      ->capture_default_str();
-  cmd.add_option("--section-law", a.section_law, "flat_plate or linear (default: the planform's)")
-      ->check(CLI::IsMember({"flat_plate", "linear"}));
-  cmd.add_option("--lifting-line", a.lifting_line,
-                 "newton solver: merged (one chord per plate, the thesis's) or multi_surface (one lifting line "
-                 "per surface, mutual induction; default: the planform's)")
-      ->check(CLI::IsMember(io::names_of(geometry::lifting_line_names())));
-  cmd.add_option("-n,--n-stations", a.stations, "span-wise stations per plate (default: the planform's)")
-      ->check(CLI::Range(8, 2000));
-  cmd.add_option("--fourier-terms", a.fourier_terms, "thesis solver: Fourier terms N (default: the planform's)")
-      ->check(CLI::Range(1, 2000));
+  add_choice(cmd, "--solver", a.choices.solver, aero::solver_names(),
+             "newton (aerobat's, with resolution check) or thesis (algorithm A.1)");
+  add_choice(cmd, "--section-law", a.choices.section_law, geometry::section_law_names(),
+             "flat_plate or linear (default: the planform's)");
+  add_choice(cmd, "--lifting-line", a.choices.lifting_line, geometry::lifting_line_names(),
+             "newton solver: merged (one chord per plate, the thesis's) or multi_surface (one lifting line "
+             "per surface, mutual induction; default: the planform's)");
+  cmd.add_option("-n,--n-stations", a.choices.stations, "span-wise stations per plate (default: the planform's)")
+      ->check(CLI::Range(aero::kMinSweepStations, aero::kMaxSweepStations));
+  cmd.add_option("--fourier-terms", a.choices.fourier_terms, "thesis solver: Fourier terms N (default: the planform's)")
+      ->check(CLI::Range(1, aero::kMaxSweepStations));
   cmd.add_flag("--strict", a.strict, "exit with status 1 if any angle did not converge");
 }
 
@@ -50,30 +48,7 @@ Prepared prepare(const LiftingLineArgs& a) {
   Prepared p;
   p.planform = geometry::load_planform(a.planform);
   p.range = io::parse_alpha_range(a.alpha);
-  const geometry::SolverSettings& settings = p.planform.solver;
-  p.request.solver = a.solver == "thesis" ? aero::SolverKind::kThesis : aero::SolverKind::kNewton;
-  p.request.section_law = settings.section_law;
-  if (a.section_law == "linear") p.request.section_law = geometry::SectionLawKind::kLinear;
-  if (a.section_law == "flat_plate") p.request.section_law = geometry::SectionLawKind::kFlatPlate;
-  p.request.lifting_line = settings.lifting_line;
-  if (!a.lifting_line.empty()) {
-    p.request.lifting_line = io::parse_name(geometry::lifting_line_names(), a.lifting_line, "--lifting-line", "lifting line");
-  }
-  if (p.request.solver == aero::SolverKind::kThesis && p.request.lifting_line != geometry::LiftingLineKind::kMerged) {
-    throw InputError("", 0, "--lifting-line", "the thesis solver (algorithm A.1) has only the merged lifting line",
-                     geometry::to_string(p.request.lifting_line));
-  }
-  p.request.stations = a.stations > 0 ? a.stations : settings.stations;
-  // Algorithm A.1's Simpson rule needs an odd count; say the count that is actually used.
-  if (p.request.solver == aero::SolverKind::kThesis && p.request.stations % 2 == 0) ++p.request.stations;
-  p.request.fourier_terms = a.fourier_terms > 0 ? a.fourier_terms : settings.fourier_terms;
-  p.request.regularised_terms = settings.regularised_terms;
-  if (p.request.solver == aero::SolverKind::kThesis && p.request.fourier_terms > p.request.stations) {
-    throw InputError("", 0, "--fourier-terms", "must not exceed the number of stations (" +
-                                                   std::to_string(p.request.stations) + ")",
-                     std::to_string(p.request.fourier_terms));
-  }
-  p.request.alphas_rad = p.range.angles_rad();
+  p.request = aero::make_sweep_request(p.planform, a.choices, p.range.angles_rad());
   return p;
 }
 
@@ -172,7 +147,7 @@ std::string stations_csv(const std::vector<aero::PlateSweep>& sweeps) {
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app, SweepArgs& a) {
+CLI::App* add_sweep_command(CLI::App& app, SweepArgs& a) {
   CLI::App* cmd = app.add_subcommand("sweep", "lifting-line sweep over angle of attack, as CSV");
   add_lifting_line_options(*cmd, a);
   cmd->add_option("--plate", a.plate, "horizontal, vertical or all")
@@ -183,12 +158,14 @@ void add_sweep_command(CLI::App& app, SweepArgs& a) {
                   "WING,TAIL: also print, at each angle, the multi-surface lifting line's lift slopes of these two "
                   "surfaces of the horizontal plate and the downwash angle and de/da at the tail's quarter chord");
   cmd->add_option("-o,--output", a.output, "output CSV file (default: standard output)");
+  return cmd;
 }
 
-void add_fit_command(CLI::App& app, FitArgs& a) {
+CLI::App* add_fit_command(CLI::App& app, FitArgs& a) {
   CLI::App* cmd = app.add_subcommand("fit", "fit the force-model constants k (eq. A.46) and write a coefficients file");
   add_lifting_line_options(*cmd, a);
   cmd->add_option("-o,--output", a.output, "coefficients file (default: <planform file stem>_coefficients.yaml in the current directory)");
+  return cmd;
 }
 
 int run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {

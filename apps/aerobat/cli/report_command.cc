@@ -115,7 +115,7 @@ std::string known_answer_planforms_dir(const ReportArgs& a) {
 
 }  // namespace
 
-void add_report_command(CLI::App& app, ReportArgs& a) {
+CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
   CLI::App* cmd = app.add_subcommand("report", "write reports/<name>/: Markdown index, SVG figures (gnuplot), CSV data");
   cmd->add_option("--planform", a.planform, "planform file (YAML, docs/planform-format.md)")->required();
   cmd->add_option("--coefficients", a.coefficients, "coefficients file to compare with the report's own fit");
@@ -137,6 +137,7 @@ void add_report_command(CLI::App& app, ReportArgs& a) {
       ->check(CLI::Range(8, 2000));
   cmd->add_option("--name", a.name, "report name (default: the planform file's stem)");
   cmd->add_option("-o,--output", a.output, "report directory (default: reports/<name>)");
+  return cmd;
 }
 
 int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {

@@ -11,21 +11,21 @@
 
 namespace aerobat::cli {
 
-void add_simulate_command(CLI::App& app, SimulateArgs& a) {
+CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& a) {
   CLI::App* cmd = app.add_subcommand("simulate", "run a closed-loop scenario (plant, look-up rule, trajectory) and log it");
   cmd->add_option("scenario", a.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
   cmd->add_option("-o,--output", a.output, "log CSV (default: <scenario name>.csv in the current directory)");
-  cmd->add_option("--plant", a.plant, "override the plant")
-      ->check(CLI::IsMember(io::names_of(simulation::plant_names())));
+  add_choice(*cmd, "--plant", a.plant, simulation::plant_names(), "override the plant");
   cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember(control::lookup_rule_names()));
   cmd->add_flag("--no-log", a.no_log, "summarise only, write no log");
+  return cmd;
 }
 
 int run_simulate(const SimulateArgs& a, std::ostream& out, std::ostream& err) {
   (void)err;
   simulation::Scenario scenario = simulation::load_scenario(a.scenario);
   if (!a.lookup.empty()) scenario.lookup = a.lookup;
-  if (!a.plant.empty()) scenario.plant = simulation::parse_plant(a.plant, "--plant");
+  if (a.plant) scenario.plant = *a.plant;
   const std::string path = a.output.empty() ? scenario.name + ".csv" : a.output;
   if (!a.no_log) {
     io::check_output_file(path, "--output",

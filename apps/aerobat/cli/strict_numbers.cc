@@ -1,8 +1,10 @@
-// The command line's strict reading of numbers (docs/cli.md).
+// The command line's strict reading of numbers (docs/cli.md), and its numbers in the user's units.
+#include <cstdio>
 #include <string>
 
 #include "aerobat/error.h"
 #include "aerobat/io/csv.h"
+#include "aerobat/math/scalar.h"
 #include "cli/commands.h"
 
 namespace aerobat::cli {
@@ -30,6 +32,27 @@ void check_numbers_strictly(const CLI::App& command) {
       }
     }
   }
+}
+
+namespace {
+
+std::string shown(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+CLI::Option* add_degrees(CLI::App& cmd, const std::string& name, double& field_rad, const std::string& help) {
+  return cmd
+      .add_option_function<double>(name, [&field_rad](double deg) { field_rad = deg * math::kRadiansPerDegree; }, help)
+      ->default_str(shown(field_rad * math::kDegreesPerRadian));
+}
+
+CLI::Option* add_percent(CLI::App& cmd, const std::string& name, double& field_fraction, const std::string& help) {
+  return cmd.add_option_function<double>(name, [&field_fraction](double percent) { field_fraction = percent / 100.0; }, help)
+      ->default_str(shown(field_fraction * 100.0));
 }
 
 }  // namespace aerobat::cli

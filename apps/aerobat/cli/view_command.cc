@@ -10,14 +10,15 @@
 
 namespace aerobat::cli {
 
-void add_view_command(CLI::App& app, ViewArgs& a) {
+CLI::App* add_view_command(CLI::App& app, ViewArgs& a) {
   CLI::App* cmd = app.add_subcommand("view", "write a self-contained HTML page that replays a simulation log in 3-D");
   cmd->add_option("log", a.log, "simulation log CSV (from aerobat simulate)")->required();
   cmd->add_option("--planform", a.planform, "planform file the log was recorded with (draws the airplane)")->required();
   cmd->add_option("-o,--output", a.output, "HTML page (default: the log's path with .html)");
-  cmd->add_option("--max-frame-rate-hz", a.max_frame_rate_hz, "display frames per second of log time (denser logs are thinned)")
+  cmd->add_option("--max-frame-rate-hz", a.options.max_frame_rate_hz, "display frames per second of log time (denser logs are thinned)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--title", a.title, "page title (default: aircraft and log file name)");
+  cmd->add_option("--title", a.options.title, "page title (default: aircraft and log file name)");
+  return cmd;
 }
 
 int run_view(const ViewArgs& a, std::ostream& out, std::ostream& err) {
@@ -28,10 +29,7 @@ int run_view(const ViewArgs& a, std::ostream& out, std::ostream& err) {
   geometry::Planform planform = geometry::load_planform(a.planform);
   // A balance study moves the CG the airplane is drawn about; resolving a target margin needs a fit.
   if (planform.mass_study) dynamics::resolve_mass_study(planform, aero::compute_constants(planform));
-  viz::ReplayOptions options;
-  options.max_frame_rate_hz = a.max_frame_rate_hz;
-  options.title = a.title;
-  const viz::ReplayFrames frames = viz::write_replay(a.log, planform, path, options);
+  const viz::ReplayFrames frames = viz::write_replay(a.log, planform, path, a.options);
   out << "wrote " << path << ": " << frames.row.size() << " display frames of " << frames.log_rows << " log rows ("
       << frames.log_rate_hz << " Hz log, every " << frames.stride << (frames.stride == 1 ? "st" : "th") << " row)\n";
   return 0;

@@ -8,10 +8,12 @@
 // See docs/lifting-line.md for the derivation and the tolerances.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "aerobat/aero/newton_solver.h"
 #include "aerobat/aero/thesis_solver.h"
+#include "aerobat/io/names.h"
 #include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
@@ -50,6 +52,8 @@ std::vector<PlateSolution> sweep_thesis(const geometry::Plate& plate, const Sect
                                         const std::vector<double>& alphas_rad, const ThesisOptions& options);
 
 enum class SolverKind { kNewton, kThesis };
+/// The solvers' names: "newton" (aerobat's, with the resolution check), "thesis" (algorithm A.1).
+const io::NameTable<SolverKind>& solver_names();
 const char* to_string(SolverKind kind);
 
 /// What to sweep for every plate of a planform.
@@ -68,6 +72,31 @@ struct PlateSweep {
   const geometry::Plate* plate = nullptr;
   std::vector<PlateSolution> solutions;  ///< one per requested angle
 };
+
+/// A user's choices for a planform's sweep (the CLI's sweep and fit options, the Python module's
+/// arguments); each one left unset takes the planform's own setting (geometry::SolverSettings).
+struct SweepChoices {
+  SolverKind solver = SolverKind::kNewton;
+  std::optional<geometry::SectionLawKind> section_law;
+  std::optional<geometry::LiftingLineKind> lifting_line;  ///< newton only; the thesis solver is merged
+  int stations = 0;       ///< 0 = the planform's; else in [kMinSweepStations, kMaxSweepStations]
+  int fourier_terms = 0;  ///< thesis only; 0 = the planform's; else in [1, kMaxSweepStations]
+
+  /// @throws InputError naming the field ("stations", "fourier_terms", "lifting_line") and its value
+  void validate() const;
+};
+
+/// The range of stations a sweep may ask for: below 8 the resolution check's n/2 has too few stations
+/// to say anything; above 2000 the dense solve takes minutes per angle (docs/performance.md).
+constexpr int kMinSweepStations = 8, kMaxSweepStations = 2000;
+
+/// The request for `choices` on `planform` at the given angles: the planform's settings where a choice
+/// is unset, the thesis solver's stations made odd (its Simpson rule needs an odd count) and its Fourier
+/// terms checked against them.
+/// @throws InputError as SweepChoices::validate, or if the thesis solver is asked for more Fourier
+///         terms than stations ("fourier_terms")
+PlanformSweepRequest make_sweep_request(const geometry::Planform& planform, const SweepChoices& choices,
+                                        std::vector<double> alphas_rad);
 
 /// Sweeps every plate of the planform (horizontal first).
 std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const PlanformSweepRequest& request);

@@ -123,6 +123,8 @@ struct Propeller {
 
 /// Which section law the lifting line uses (see aero/section_law.h).
 enum class SectionLawKind { kFlatPlate, kLinear };
+/// The section laws' names: "flat_plate", "linear" (the planform's section_law, the CLI's --section-law).
+const io::NameTable<SectionLawKind>& section_law_names();
 const char* to_string(SectionLawKind kind);
 
 /// Which lifting line computes the aerodynamic constants (see aero/multi_surface.h): the thesis's one

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aerobat/math/scalar.h"
+#include "aerobat/io/names.h"
 #include "aerobat/simulation/parallel.h"
 #include "aerobat/simulation/scenario.h"
 
@@ -31,6 +32,8 @@ struct CompareSettings {
 ///   noise        the estimator adds the settings' Gaussian noise (the controller sees it)
 /// (The moment premise, net or airframe_unmodelled, is a dimension of its own: expand_comparison.)
 enum class CompareOption { kNominal, kSaturation, kNoise };
+/// The options' names: "nominal", "saturation", "noise".
+const io::NameTable<CompareOption>& compare_option_names();
 const char* to_string(CompareOption option);
 /// @throws InputError naming `field` and the value for an unknown name.
 CompareOption parse_compare_option(const std::string& name, const std::string& field);

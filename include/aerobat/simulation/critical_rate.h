@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/io/names.h"
 #include "aerobat/simulation/compare.h"
 
 namespace aerobat::simulation {
@@ -17,6 +18,8 @@ namespace aerobat::simulation {
 /// Which strips' w x p term the factor scales (the others keep factor 1).
 enum class RateTermMask { kInWash, kOutOfWash, kBoth };
 /// "in_wash", "out_of_wash", "both".
+/// The masks' names: "in_wash", "out_of_wash", "both".
+const io::NameTable<RateTermMask>& rate_term_mask_names();
 const char* to_string(RateTermMask mask);
 /// @throws InputError naming `field` and the value for an unknown name.
 RateTermMask parse_rate_term_mask(const std::string& name, const std::string& field);
