@@ -115,6 +115,20 @@ CoefficientsFile fitted_coefficients(const geometry::Planform& planform, const s
   return f;
 }
 
+CoefficientsFile simple_model_coefficients(const geometry::Planform& planform, const SimpleModelConstants& simple,
+                                           const std::string& source, const std::string& status) {
+  CoefficientsFile f;
+  f.aircraft = planform.name;
+  f.planform_file = planform.source_file;
+  f.planform_fingerprint = planform.fingerprint();
+  f.air_density_kg_m3 = planform.air_density_kg_m3;
+  f.provenance.solver = source;
+  f.provenance.status = status;
+  f.provenance.lifting_line.clear();  // no lifting line was run
+  f.simple = simple;
+  return f;
+}
+
 std::string write_coefficients(const CoefficientsFile& f) {
   YAML::Emitter y;
   y.SetDoublePrecision(kCoefficientsDigits);
@@ -131,12 +145,16 @@ std::string write_coefficients(const CoefficientsFile& f) {
   y << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "name" << YAML::Value << provenance.solver;
   if (!provenance.status.empty()) y << YAML::Key << "status" << YAML::Value << provenance.status;
-  y << YAML::Key << "stations" << YAML::Value << provenance.stations;
+  // A lifting-line fit's settings. Each is written unless it is what the reader takes for a missing
+  // key, so that the writer stays the reader's inverse; a simple-model-only file has none of them.
+  if (provenance.stations != 0) y << YAML::Key << "stations" << YAML::Value << provenance.stations;
   if (provenance.fourier_terms > 0) y << YAML::Key << "fourier_terms" << YAML::Value << provenance.fourier_terms;
-  y << YAML::Key << "section_law" << YAML::Value << provenance.section_law;
-  y << YAML::Key << "lifting_line" << YAML::Value << provenance.lifting_line;
-  y << YAML::Key << "alpha_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << provenance.alpha_start_deg
-    << provenance.alpha_stop_deg << provenance.alpha_step_deg << YAML::EndSeq;
+  if (!provenance.section_law.empty()) y << YAML::Key << "section_law" << YAML::Value << provenance.section_law;
+  if (!provenance.lifting_line.empty()) y << YAML::Key << "lifting_line" << YAML::Value << provenance.lifting_line;
+  if (provenance.alpha_start_deg != 0.0 || provenance.alpha_stop_deg != 0.0 || provenance.alpha_step_deg != 0.0) {
+    y << YAML::Key << "alpha_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << provenance.alpha_start_deg
+      << provenance.alpha_stop_deg << provenance.alpha_step_deg << YAML::EndSeq;
+  }
   y << YAML::EndMap;
 
   const SimpleModelConstants& k = f.simple;
@@ -147,12 +165,14 @@ std::string write_coefficients(const CoefficientsFile& f) {
   y << YAML::Key << "k_vp_kg_m" << YAML::Value << k.k_vp_kg_m;
   y << YAML::EndMap;
 
-  y << YAML::Key << "plates" << YAML::Value << YAML::BeginMap;
-  for (const auto& p : f.plates) {
-    y << YAML::Key << geometry::to_string(p.plate) << YAML::Value;
-    emit_plate(y, p);
+  if (!f.simple_model_only()) {
+    y << YAML::Key << "plates" << YAML::Value << YAML::BeginMap;
+    for (const auto& p : f.plates) {
+      y << YAML::Key << geometry::to_string(p.plate) << YAML::Value;
+      emit_plate(y, p);
+    }
+    y << YAML::EndMap;
   }
-  y << YAML::EndMap;
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
@@ -311,7 +331,11 @@ CoefficientsFile parse_coefficients_file(const std::string& text, const std::str
   c.simple.k_v_kg_m = non_negative(simple.required("k_v_kg_m"));
   c.simple.k_vp_kg_m = non_negative(simple.required("k_vp_kg_m"));
 
-  const yaml::Map plates(map.required("plates"), {"horizontal", "vertical"});
+  // Without plates the file holds the simple model alone (identified from a flight log): its constants
+  // are bounded against the planform's area when they meet it (check_coefficients_match).
+  const auto plates_field = map.optional("plates");
+  if (!plates_field) return c;
+  const yaml::Map plates(*plates_field, {"horizontal", "vertical"});
   c.plates.push_back(read_plate(plates.required("horizontal"), geometry::PlateKind::kHorizontal));
   if (const auto vertical = plates.optional("vertical")) {
     c.plates.push_back(read_plate(*vertical, geometry::PlateKind::kVertical));
@@ -343,7 +367,26 @@ AerodynamicConstants load_coefficients(const std::string& path) {
 
 void check_coefficients_match(const AerodynamicConstants& c, const geometry::Planform& planform,
                               const std::string& source) {
-  if (c.planform_fingerprint == planform.fingerprint()) return;
+  if (c.planform_fingerprint == planform.fingerprint()) {
+    if (!c.strips.empty()) return;  // the reader bounded the constants on the strips' area
+    // A simple-model-only file: the same magnitude test on the planform's plates' area.
+    double area_m2 = 0.0;
+    for (const geometry::Plate* plate : planform.plates()) area_m2 += plate->area_m2();
+    const double max_k_kg_m = 0.5 * c.air_density_kg_m3 * area_m2 * kMaxForceConstant;
+    const std::pair<const char*, double> constants[] = {{"simple_model.k_h_kg_m", c.simple.k_h_kg_m},
+                                                         {"simple_model.k_hp_kg_m", c.simple.k_hp_kg_m},
+                                                         {"simple_model.k_v_kg_m", c.simple.k_v_kg_m},
+                                                         {"simple_model.k_vp_kg_m", c.simple.k_vp_kg_m}};
+    for (const auto& [field, value] : constants) {
+      if (!(value <= max_k_kg_m)) {
+        throw InputError(source, 0, field,
+                         "implausible: above (rho/2) S 100 = " + std::to_string(max_k_kg_m) +
+                             " kg/m for the planform's area S (docs/coefficients-format.md)",
+                         std::to_string(value));
+      }
+    }
+    return;
+  }
   throw InputError(source, 0, "planform.fingerprint",
                    "coefficients were computed for '" + c.aircraft + "' (fingerprint " + io::hex16(c.planform_fingerprint) +
                        "), not for this planform '" + planform.name + "' (" + io::hex16(planform.fingerprint()) +

@@ -30,6 +30,12 @@ FiniteSectionModel::FiniteSectionModel(const aero::AerodynamicConstants& constan
                                        FiniteSectionOptions options, const geometry::Propeller* propeller)
     : options_(options) {
   options_.validate();
+  if (constants.strips.empty()) {
+    throw InputError("", 0, "plates",
+                     "the coefficients of '" + constants.aircraft +
+                         "' hold the simple model alone (identified from a flight log): the finite-section model needs "
+                         "the strips of a lifting-line fit ('aerobat fit', or no coefficients file to fit in memory)");
+  }
   if (options_.slipstream == SlipstreamModel::kMomentum && !propeller) {
     throw InputError("", 0, "propeller", "the momentum slipstream needs the planform's propeller (hub, diameter)");
   }

@@ -218,5 +218,47 @@ TEST(CoefficientsFile, AHandWrittenFileWithoutStatisticsReadsThemAsZero) {
   EXPECT_EQ(c.provenance.solver, "");
 }
 
+TEST(CoefficientsFile, ASimpleModelAloneIsWrittenWithoutPlatesAndReadsBackExactly) {
+  const SimpleModelConstants k{0.0123456789012, 0.0456, 0.00789, 0.0012};
+  const CoefficientsFile c =
+      simple_model_coefficients(testing::nexus(), k, "identified from log.csv (output error, huber loss)", "converged");
+  EXPECT_TRUE(c.simple_model_only());
+  const std::string text = write_coefficients(c);
+  for (const char* absent : {"plates", "strips", "stations", "section_law", "lifting_line", "alpha_deg"}) {
+    EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
+  }
+  const CoefficientsFile back = parse_coefficients_file(text, "id.yaml");
+  EXPECT_TRUE(back == c);
+  EXPECT_EQ(write_coefficients(back), text);
+  const AerodynamicConstants constants = back.constants();
+  EXPECT_TRUE(constants.strips.empty());
+  EXPECT_EQ(constants.simple.k_h_kg_m, k.k_h_kg_m);
+  EXPECT_NO_THROW(check_coefficients_match(constants, testing::nexus(), "id.yaml"));
+}
+
+TEST(CoefficientsFile, ASimpleModelAlonesConstantsAreBoundedOnThePlanformsAreaWhenTheyMeetIt) {
+  // The Nexus's plates: about 0.2 m^2 in all, so (rho/2) S 100 is about 12 kg/m.
+  double area_m2 = 0.0;
+  for (const geometry::Plate* plate : testing::nexus().plates()) area_m2 += plate->area_m2();
+  const double bound = 0.5 * testing::nexus().air_density_kg_m3 * area_m2 * 100.0;
+  SimpleModelConstants k{0.01, 0.01, 0.01, 0.01};
+  k.k_vp_kg_m = 1.01 * bound;
+  const AerodynamicConstants c =
+      parse_coefficients_file(write_coefficients(simple_model_coefficients(testing::nexus(), k, "by hand", "")), "id.yaml")
+          .constants();
+  try {
+    check_coefficients_match(c, testing::nexus(), "id.yaml");
+    FAIL() << "a constant above the plausibility bound was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "id.yaml");
+    EXPECT_EQ(e.field(), "simple_model.k_vp_kg_m");
+  }
+  k.k_vp_kg_m = 0.99 * bound;
+  EXPECT_NO_THROW(check_coefficients_match(
+      parse_coefficients_file(write_coefficients(simple_model_coefficients(testing::nexus(), k, "by hand", "")), "id.yaml")
+          .constants(),
+      testing::nexus(), "id.yaml"));
+}
+
 }  // namespace
 }  // namespace aerobat::aero

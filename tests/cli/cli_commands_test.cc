@@ -240,6 +240,18 @@ TEST_F(CliCommand, IdentifyPrintsAndWritesTheTrueConstantsOfASimulatedLog) {
   EXPECT_NEAR(file.simple.k_v_kg_m, truth.k_v_kg_m, 1e-9 * truth.k_v_kg_m);
   EXPECT_NEAR(file.simple.k_vp_kg_m, truth.k_vp_kg_m, 1e-9 * truth.k_vp_kg_m);
   EXPECT_NE(read_text(path("id.yaml")).find("identified from log.csv (output error, huber loss)"), std::string::npos);
+  // What was identified, and nothing more: no lifting line was run, so the file has no strips.
+  EXPECT_TRUE(file.strips.empty());
+  EXPECT_EQ(read_text(path("id.yaml")).find("strips"), std::string::npos);
+  // The simple plant trims on it; the finite-section model, which needs strips, is left out and says so.
+  const CliRun trim = run({"trim", source_path("planforms/nexus.yaml"), "--coefficients", path("id.yaml"), "--speed",
+                           "0:8:4", "-o", path("trim.csv")});
+  ASSERT_EQ(trim.code, 0) << trim.err;
+  EXPECT_NE(trim.out.find("finite_section: left out"), std::string::npos) << trim.out;
+  EXPECT_EQ(read_text(path("trim.csv")).find("finite_section,"), std::string::npos);
+  const CliRun forces = run({"forces", source_path("planforms/nexus.yaml"), "--coefficients", path("id.yaml")});
+  EXPECT_EQ(forces.code, 1);
+  EXPECT_NE(forces.err.find("plates: "), std::string::npos) << forces.err;
   // The summary file is what was printed, without the final "wrote" line.
   EXPECT_EQ(read_text(path("summary.txt")) + "wrote " + path("id.yaml") + "\n", r.out);
 }

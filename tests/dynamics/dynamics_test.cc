@@ -217,6 +217,19 @@ TEST(FiniteSectionModel, AngularVelocityTermCanBeSwitchedOff) {
   EXPECT_LT(with.wrench(v, Eigen::Vector3d(0, 2, 0), 2.0).moment_B_Nm.y(), with.wrench(v, Eigen::Vector3d::Zero(), 2.0).moment_B_Nm.y());
 }
 
+TEST(FiniteSectionModel, RefusesCoefficientsThatHoldTheSimpleModelAloneNamingThePlates) {
+  aero::AerodynamicConstants identified = nexus_constants();
+  identified.strips.clear();  // what an identified file (aerobat identify) gives: no lifting line, no strips
+  try {
+    const FiniteSectionModel model(identified, nexus().mass->cg_B_m);
+    FAIL() << "a finite-section model without strips was built";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "plates");
+    EXPECT_NE(std::string(e.what()).find("simple model alone"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(SimpleModel{identified.simple});  // the simple model needs only its four constants
+}
+
 // --- Trim ------------------------------------------------------------------------------------------
 
 TEST(Trim, LevelFlightResidualsAreBelowTheToleranceForBothModels) {

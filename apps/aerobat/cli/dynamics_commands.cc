@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 #include <sstream>
 
 #include "aerobat/aero/coefficients.h"
@@ -98,9 +99,10 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
   const io::NumberRange speeds = io::parse_range(a.speed, "--speed", 0.0, 200.0, "m/s");
   io::check_output_file(a.output, "--output", {a.planform, a.coefficients});
   const Models m = load_models(a);
-  const std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>> models[] = {
-      {"simple", std::make_shared<dynamics::SimpleModel>(m.constants.simple)},
-      {"finite_section", finite_section(m, true, true)}};
+  // An identified file holds the simple model alone (no strips): only that model is trimmed.
+  std::vector<std::pair<const char*, std::shared_ptr<const dynamics::AeroModel>>> models = {
+      {"simple", std::make_shared<dynamics::SimpleModel>(m.constants.simple)}};
+  if (!m.constants.strips.empty()) models.emplace_back("finite_section", finite_section(m, true, true));
   std::ostringstream csv;
   csv << "model,speed_mps,found,feasible,alpha_deg,thrust_N,residual_N,moment_x_required_Nm,"
          "moment_y_required_Nm,moment_z_required_Nm,iterations,note\n";
@@ -108,6 +110,9 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
   summary << m.planform.name << ": trims with coefficients " << m.source << ", " << to_string(m.options.wake)
          << " wake, " << to_string(m.finite_section.slipstream) << " slipstream, weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
   if (const std::string study = dynamics::study_label(m.planform); !study.empty()) summary << "  ** " << study << " **\n";
+  if (m.constants.strips.empty()) {
+    summary << "  finite_section: left out: the coefficients hold the simple model alone (no strips)\n";
+  }
   for (const auto& [name, aero] : models) {
     const dynamics::Vehicle vehicle = make_vehicle(m, aero);
     const std::vector<dynamics::TrimPoint> points = dynamics::trim_sweep(vehicle, speeds.values());

@@ -93,19 +93,15 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   s << line;
   if (!r.converged) s << "WARNING: the solver did not report convergence; the estimates are not trustworthy\n";
 
-  // The coefficients file: the planform's lifting-line strips, with the identified simple model.
-  const std::vector<aero::PlateCoefficients> plates = aero::fit_planform(planform);
-  aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value, r.parameters[3].value};
-  aero::FitProvenance provenance;
-  provenance.solver = std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
-                      (o.output_error ? " (output error" : " (equation error") + ", " + o.loss + " loss); strips from newton";
-  provenance.status = "converged: " + r.solver_report;  // an unconverged estimate is not written (below)
-  provenance.stations = planform.solver.stations;
-  provenance.section_law = geometry::to_string(planform.solver.section_law);
-  provenance.lifting_line = geometry::to_string(planform.solver.lifting_line);
-  provenance.alpha_start_deg = 0;
-  provenance.alpha_stop_deg = 90;
-  provenance.alpha_step_deg = 1;
+  // The coefficients file holds what was identified: the simple model alone, with no lifting line run
+  // and no strips (the finite-section model refuses such a file; docs/coefficients-format.md).
+  const aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value,
+                                     r.parameters[3].value};
+  const aero::CoefficientsFile file = aero::simple_model_coefficients(
+      planform, k,
+      std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
+          (o.output_error ? " (output error" : " (equation error") + ", " + o.loss + " loss)",
+      "converged: " + r.solver_report);  // an unconverged estimate is not written (below)
   // A negative constant is physically meaningless for the model (a plate that pushes along the flow):
   // report it with the whole summary, and write no coefficients file that a model would then use.
   std::string negative;
@@ -126,8 +122,6 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
     throw InputError(a.log, 0, "", "the solver did not converge (" + r.solver_report +
                                        "): no coefficients file written; the summary above says why");
   }
-  aero::CoefficientsFile file = aero::fitted_coefficients(planform, plates, provenance);
-  file.simple = k;  // the identified constants replace the fit's; the strips stay the lifting line's
   io::write_file_atomically(path, aero::write_coefficients(file));
   if (!a.summary.empty()) io::write_file_atomically(a.summary, s.str());
   out << s.str() << "wrote " << path << "\n";

@@ -42,7 +42,12 @@ struct CoefficientsFile {
   FitProvenance provenance;
   SimpleModelConstants simple;  ///< what the simple model uses (fitted or identified)
   /// The plates' fit (statistics for people, strips for the finite-section model), horizontal first.
+  /// Empty in a file that holds the simple model alone (`aerobat identify`: no lifting line was run, so
+  /// there are no strips, and the finite-section model refuses the file).
   std::vector<PlateCoefficients> plates;
+
+  /// No plates: the simple model's constants alone, e.g. identified from a flight log.
+  bool simple_model_only() const { return plates.empty(); }
 
   /// The constants the flight models need: aircraft, fingerprint, density, simple model, all strips.
   AerodynamicConstants constants() const;
@@ -53,6 +58,12 @@ struct CoefficientsFile {
 /// plates' wake split (K out of and in the wake).
 CoefficientsFile fitted_coefficients(const geometry::Planform& planform, const std::vector<PlateCoefficients>& plates,
                                      const FitProvenance& provenance);
+
+/// The file of a simple model alone (no plates, no strips): the planform's identity and density, the
+/// constants, and in `solver` what produced them (`source`, e.g. "identified from log.csv (output
+/// error, huber loss)") and its `status`.
+CoefficientsFile simple_model_coefficients(const geometry::Planform& planform, const SimpleModelConstants& simple,
+                                           const std::string& source, const std::string& status);
 
 /// The file's YAML text.
 std::string write_coefficients(const CoefficientsFile& file);
@@ -69,7 +80,8 @@ AerodynamicConstants load_coefficients(const std::string& path);
 AerodynamicConstants parse_coefficients(const std::string& yaml_text, const std::string& source_name);
 
 /// @throws aerobat::InputError if `constants` were computed for a different planform than `planform`
-///         (fingerprint mismatch), naming both aircraft and the file to regenerate.
+///         (fingerprint mismatch), naming both aircraft and the file to regenerate; or, for a
+///         simple-model-only file, if a constant exceeds the plausibility bound on the planform's area.
 void check_coefficients_match(const AerodynamicConstants& constants, const geometry::Planform& planform,
                               const std::string& coefficients_source);
 
