@@ -55,7 +55,7 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   o.rotation_from_log = a.rotation_from_log;
   o.sparse = !a.dense;
   o.node_interval_s = a.node_interval_s;
-  o.loss = a.loss;
+  o.loss = io::parse_name(identification::robust_loss_names(), a.loss, "--loss", "loss");
   o.sigma_position_m = a.sigma_position_m;
   o.sigma_attitude_rad = a.sigma_attitude_rad;
   o.sigma_velocity_mps = a.sigma_velocity_mps;
@@ -76,7 +76,8 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   }
   if (!r.outlier_rows.empty()) {
     s << "outlier test: " << r.outlier_rows.size() << " rows with an equation-error residual above "
-      << identification::kOutlierSigmas << " robust sigma (" << (o.loss == "huber" ? "left out of the fit" : "kept: --loss none")
+      << identification::kOutlierSigmas << " robust sigma ("
+      << (o.loss == identification::RobustLoss::kHuber ? "left out of the fit" : "kept: --loss none")
       << "): data rows";
     for (std::size_t i = 0; i < std::min<std::size_t>(r.outlier_rows.size(), 10); ++i) {
       std::snprintf(line, sizeof line, " %zu (t = %.6g s)", r.outlier_rows[i] + 1, log.t_s[r.outlier_rows[i]]);
@@ -110,7 +111,8 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   aero::SimpleModelConstants k{r.parameters[0].value, r.parameters[1].value, r.parameters[2].value, r.parameters[3].value};
   aero::FitProvenance provenance;
   provenance.solver = std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
-                      (o.output_error ? " (output error" : " (equation error") + ", " + o.loss + " loss); strips from newton";
+                      (o.output_error ? " (output error" : " (equation error") + ", " +
+                      io::name_of(identification::robust_loss_names(), o.loss) + " loss); strips from newton";
   provenance.status = "converged: " + r.solver_report;  // an unconverged estimate is not written (below)
   provenance.stations = planform.solver.stations;
   provenance.section_law = geometry::to_string(planform.solver.section_law);

@@ -12,6 +12,7 @@
 
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/hex.h"
 #include "shooting.h"
 
@@ -201,7 +202,27 @@ bool theta_covariance(ceres::Problem& problem, const std::vector<std::vector<dou
 
 }  // namespace
 
+const io::NameTable<RobustLoss>& robust_loss_names() {
+  static const io::NameTable<RobustLoss> table = {{"huber", RobustLoss::kHuber}, {"none", RobustLoss::kNone}};
+  return table;
+}
+
+const char* to_string(RobustLoss loss) { return io::name_of(robust_loss_names(), loss).c_str(); }
+
+void IdentifyOptions::validate() const {
+  io::require_finite_positive("node_interval_s", node_interval_s);
+  io::require_finite_positive("huber_scale", huber_scale);
+  io::require_finite_positive("sigma_position_m", sigma_position_m);
+  io::require_finite_positive("sigma_attitude_rad", sigma_attitude_rad);
+  io::require_finite_positive("sigma_velocity_mps", sigma_velocity_mps);
+  io::require_finite_positive("sigma_rate_radps", sigma_rate_radps);
+  io::require_count("max_iterations", max_iterations, 1, kMaxIdentifyIterations);
+  io::require_count("threads", threads, 1, kMaxIdentifyThreads);
+}
+
 IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& o) {
+  o.validate();
+  const bool huber = o.loss == RobustLoss::kHuber;
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
     throw InputError(log.source, 1, "planform_fingerprint",
                      std::string("recorded for another planform: the log's is '") + log.aircraft + "' (fingerprint " +
@@ -212,14 +233,12 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
     throw InputError(planform.source_file, 0, planform.mass ? "propeller" : "mass_properties",
                      "identification needs the planform's mass_properties and propeller");
   }
-  if (!(o.node_interval_s > 0.0)) throw InputError("", 0, "--node-interval", "must be > 0", std::to_string(o.node_interval_s));
   Model m{planform.mass->mass_kg, planform.mass->inertia_B_kg_m2, planform.mass->inertia_B_kg_m2.inverse(),
           planform.air_density_kg_m3 * planform.propeller->disc_area_m2(), dynamics::PropellerModel::from_planform(planform),
           o.thrust_gain, o.linear_damping};
   IdentificationResult result;
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> theta;
-  if (o.loss != "huber" && o.loss != "none") throw InputError("", 0, "--loss", "expected huber or none", o.loss);
   // The residuals' scale is never taken below what the stated velocity noise alone gives a central
   // difference: m sigma_v / (sqrt(2) dt) at the median step. On a noise-free log the median absolute
   // residual is the tiny truncation error, and rows near a kink of the reference would count as outliers.
@@ -227,7 +246,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t i = 1; i < log.size(); ++i) steps.push_back(log.t_s[i] - log.t_s[i - 1]);
   std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
   const double noise_floor_N = m.mass * o.sigma_velocity_mps / (std::sqrt(2.0) * steps[steps.size() / 2]);
-  result.equation_error = equation_error(m, log, theta, o.loss == "huber", noise_floor_N, result.outlier_rows);
+  result.equation_error = equation_error(m, log, theta, huber, noise_floor_N, result.outlier_rows);
   // Output error starts from the equation-error estimate, with the plate constants floored at a small
   // positive value: a negative start (noisy accelerations, little excitation) makes the wake terms'
   // forces push along the flow and can keep the solver from ever recovering.
@@ -272,7 +291,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t j = 0; translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
     TranslationalInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2], 1e3};
-    if (o.loss == "huber") interval.rejected = &flagged;
+    if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
     const std::size_t samples = interval.end - interval.begin;
     std::vector<double*> blocks = {&x[j][0], &x[j][7], theta.data()};
@@ -280,7 +299,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
       blocks.push_back(&x[j + 1][0]);
       blocks.push_back(&x[j + 1][7]);
     }
-    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    ceres::LossFunction* loss = huber ? new ceres::HuberLoss(o.huber_scale) : nullptr;
     intervals.push_back(problem.AddResidualBlock(cost, loss, blocks));
     result.residual_count += static_cast<int>(6 * samples + (last ? 0 : 6));
   }
@@ -288,14 +307,14 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
     const bool last = j + 1 == nodes.size();
     ShootingInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, 1e3};
     std::copy(inv_sigma, inv_sigma + 4, interval.inv_sigma);
-    if (o.loss == "huber") interval.rejected = &flagged;
+    if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
     const std::size_t samples = interval.end - interval.begin;
     std::vector<double*> blocks = {&x[j][0], &x[j][3], &x[j][7], &x[j][10], theta.data()};
     if (!last) {
       for (int offset : {0, 3, 7, 10}) blocks.push_back(&x[j + 1][static_cast<std::size_t>(offset)]);
     }
-    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    ceres::LossFunction* loss = huber ? new ceres::HuberLoss(o.huber_scale) : nullptr;
     intervals.push_back(problem.AddResidualBlock(cost, loss, blocks));
     problem.SetManifold(&x[j][3], new ceres::QuaternionManifold);
     result.residual_count += static_cast<int>(12 * samples + (last ? 0 : 12));
@@ -338,7 +357,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
       double half_squares = 0.0;
       problem.EvaluateResidualBlock(id, /*apply_loss_function=*/false, &half_squares, nullptr, nullptr);
       const double squares = 2.0 * half_squares, a = o.huber_scale;
-      weighted_squares += o.loss == "huber" && squares > a * a ? a * std::sqrt(squares) : squares;
+      weighted_squares += huber && squares > a * a ? a * std::sqrt(squares) : squares;
     }
     C *= weighted_squares / dof;
     errors = C.diagonal().cwiseSqrt();

@@ -112,7 +112,7 @@ TEST(IdentificationPinned, TheNoisyLogGivesTheRecordedEstimatesAndStandardErrors
                 {{0.46568726923077775, 0.28894515885988475, 0.22422323132690222, -0.024748665049634272},
                  {0.048165033200895581, 0.025440198907351597, 0.13483680764691391, 0.067673386819392792}});
   IdentifyOptions plain;
-  plain.loss = "none";
+  plain.loss = RobustLoss::kNone;
   expect_pinned("noisy none", identify(noisy_log(), nexus(), plain),
                 {{0.46435211155031691, 0.28965794946584178, 0.22497100586367352, -0.025183288413191264},
                  {0.048286439043100787, 0.025507832016414624, 0.135050346550355, 0.067805496232897833}});

@@ -196,7 +196,7 @@ TEST(Identification, OneBadRowNeitherMovesTheEstimateNorGoesUnreported) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(values(robust)[i], expected[i], kRelative * expected[i]) << robust.parameters[i].name;
   EXPECT_NE(std::find(robust.outlier_rows.begin(), robust.outlier_rows.end(), kBadRow), robust.outlier_rows.end());
   IdentifyOptions plain;
-  plain.loss = "none";
+  plain.loss = RobustLoss::kNone;
   plain.output_error = false;
   const IdentificationResult least_squares = identify(log, nexus(), plain);
   double worst = 0.0;
@@ -366,7 +366,7 @@ TEST(EquationError, HuberIgnoresOneBadAccelerometerRowThatMovesPlainLeastSquares
   expect_parameter(robust, 3, "k_vp", h.k_vp);
   EXPECT_EQ(robust.outlier_rows, std::vector<std::size_t>{kBadRow});
   IdentifyOptions plain = equation_error_only();
-  plain.loss = "none";
+  plain.loss = RobustLoss::kNone;
   const IdentificationResult least_squares = identify(log, nexus(), plain);
   EXPECT_EQ(least_squares.outlier_rows, std::vector<std::size_t>{kBadRow}) << "reported under either loss";
   // 1e-3: a thousand times kExactRelative, so the difference is the bad row's pull, not rounding.

@@ -11,8 +11,27 @@
 
 #include "aerobat/geometry/planform.h"
 #include "aerobat/identification/flight_log.h"
+#include "aerobat/io/names.h"
 
 namespace aerobat::identification {
+
+/// The loss on the residuals (docs/identification.md, section 5).
+enum class RobustLoss {
+  /// Huber's (the default since issue 13): the equation error by iteratively reweighted least squares with
+  /// Huber's weights and ceres::HuberLoss(huber_scale) on each shooting interval, so one bad row cannot
+  /// move the estimate far; the rows the outlier test flags are left out of both fits.
+  kHuber,
+  /// Plain least squares: the flagged rows are only reported.
+  kNone,
+};
+/// The losses' names: "huber", "none".
+const io::NameTable<RobustLoss>& robust_loss_names();
+const char* to_string(RobustLoss loss);
+
+/// The cap on IdentifyOptions::max_iterations: the command line's --max-iterations range.
+constexpr int kMaxIdentifyIterations = 100000;
+/// The cap on IdentifyOptions::threads: the command line's --threads range for Ceres.
+constexpr int kMaxIdentifyThreads = 64;
 
 struct IdentifyOptions {
   bool thrust_gain = false;     ///< also estimate c_T in F_x = c_T T
@@ -22,15 +41,17 @@ struct IdentifyOptions {
   /// of an aircraft with aerodynamic moments the simple model lacks (e.g. the finite-section plant).
   bool rotation_from_log = false;
   bool sparse = true;           ///< SPARSE_NORMAL_CHOLESKY (SuiteSparse); false: DENSE_QR
-  double node_interval_s = 0.5; ///< multiple-shooting node spacing
-  /// "huber" (the default: one bad row cannot move the estimate far, issue 13) or "none" (plain least
+  double node_interval_s = 0.5; ///< multiple-shooting node spacing [s], finite and > 0
+  /// Huber's (the default: one bad row cannot move the estimate far, issue 13) or none (plain least
   /// squares), on the output-error measurement residuals; the equation error is reweighted alike.
-  std::string loss = "huber";
-  double huber_scale = 3.0;     ///< in standard deviations
-  // Measurement noise standard deviations: the residuals' weights.
+  RobustLoss loss = RobustLoss::kHuber;
+  double huber_scale = 3.0;     ///< in standard deviations, finite and > 0
+  // Measurement noise standard deviations: the residuals' weights (each finite and > 0).
   double sigma_position_m = 0.01, sigma_attitude_rad = 0.005, sigma_velocity_mps = 0.02, sigma_rate_radps = 0.01;
-  int max_iterations = 100;
-  int threads = 1;
+  int max_iterations = 100;     ///< of the output error's solver, in [1, kMaxIdentifyIterations]
+  int threads = 1;              ///< Ceres's, in [1, kMaxIdentifyThreads]
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 struct Parameter {
@@ -51,7 +72,7 @@ struct IdentificationResult {
   /// Data rows (0-based) whose equation-error residual exceeds kOutlierSigmas robust standard
   /// deviations (1.4826 x the median absolute residual): named in the summary. With the Huber loss
   /// they are down-weighted in the equation error and left out of the output error's residuals (and
-  /// never a node's start); with "none" they are only reported.
+  /// never a node's start); with RobustLoss::kNone they are only reported.
   std::vector<std::size_t> outlier_rows;
   int nodes = 0, residual_count = 0, parameter_count = 0;
   double solve_time_s = 0.0;
@@ -61,8 +82,9 @@ struct IdentificationResult {
 /// probability 6e-7, so a 50 000-row log has none by chance.
 constexpr double kOutlierSigmas = 5.0;
 
-/// @throws InputError if the log belongs to another planform (fingerprint), the planform lacks mass
-///         properties or a propeller, or the log cannot determine the parameters (rank deficient).
+/// @throws InputError if the options are out of range (IdentifyOptions::validate), the log belongs to
+///         another planform (fingerprint), the planform lacks mass properties or a propeller, or the log
+///         cannot determine the parameters (rank deficient).
 IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& options);
 
 }  // namespace aerobat::identification
