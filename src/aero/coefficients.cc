@@ -1,6 +1,7 @@
 #include "aerobat/aero/coefficients.h"
 
 #include "aerobat/aero/sweep.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
@@ -30,6 +31,7 @@ AerodynamicConstants collect_constants(const geometry::Planform& planform, const
 }
 
 std::vector<PlateCoefficients> fit_planform(const geometry::Planform& planform) {
+  io::validate_member("solver", planform.solver);
   PlanformSweepRequest request;
   request.section_law = planform.solver.section_law;
   request.stations = planform.solver.stations;

@@ -64,6 +64,7 @@ bool all_finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 MultiSurfaceLiftingLine::MultiSurfaceLiftingLine(const geometry::Plate& plate, int n, const SectionLaw& law,
                                                  NewtonOptions options)
     : law_(law), options_(options) {
+  options_.validate();
   AEROBAT_ASSERT(n >= 2, "need at least 2 stations per surface, got " << n);
   AEROBAT_ASSERT(!plate.surfaces.empty(), "a plate without surfaces");
   const int K = static_cast<int>(plate.surfaces.size());

@@ -3,8 +3,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 
 namespace aerobat::aero {
 
@@ -17,9 +19,17 @@ constexpr double kArmijo = 1e-4;
 
 }  // namespace
 
+void NewtonOptions::validate() const {
+  io::require_within("tolerance", tolerance, 0.0, true, 1.0, true);
+  io::require_count("max_iterations", max_iterations, 1, std::numeric_limits<long long>::max());
+  io::require_count("max_backtracks", max_backtracks, 0, std::numeric_limits<long long>::max());
+  io::require_within("reuse_contraction", reuse_contraction, 0.0, false, 1.0, false);
+}
+
 NewtonLiftingLine::NewtonLiftingLine(const geometry::Plate& plate, int stations, const SectionLaw& law,
                                      NewtonOptions options)
     : law_(law), options_(options), stations_(cosine_stations(plate, stations)) {
+  options_.validate();
   const int n = stations;
   const double b = stations_.span_m;
   sine_.resize(n, n);

@@ -9,6 +9,7 @@
 
 #include "aerobat/aero/multi_surface.h"
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
@@ -158,8 +159,17 @@ void check_angles(const std::vector<double>& alphas) {
 
 }  // namespace
 
+void SweepOptions::validate() const {
+  io::require_count("stations", stations, geometry::kMinSolverStations, geometry::kMaxSolverStations);
+  io::validate_member("newton", newton);
+  io::require_within("resolution_tolerance", resolution_tolerance, 0.0, true, 1.0, true);
+  io::require_count("regularised_terms", regularised_terms, 1, geometry::kMaxSolverStations);
+  io::require_finite_positive("max_continuation_step_rad", max_continuation_step_rad);
+}
+
 std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const SectionLaw& law,
                                         const std::vector<double>& alphas, const SweepOptions& options) {
+  options.validate();
   check_angles(alphas);
   const double step = options.max_continuation_step_rad;
   const NewtonLiftingLine fine(plate, options.stations, law, options.newton);
@@ -269,6 +279,7 @@ double multi_surface_change(const MultiSurfaceLiftingLine& fine, const MultiSurf
 
 std::vector<PlateSolution> sweep_multi_surface(const geometry::Plate& plate, const SectionLaw& law,
                                                const std::vector<double>& alphas, const SweepOptions& options) {
+  options.validate();
   check_angles(alphas);
   const double step = options.max_continuation_step_rad;
   const MultiSurfaceLiftingLine fine(plate, options.stations, law, options.newton);

@@ -2,8 +2,10 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <limits>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
@@ -32,8 +34,18 @@ SpanStations uniform_stations(const geometry::Plate& plate, int n) {
 
 }  // namespace
 
+void ThesisOptions::validate() const {
+  io::require_count("stations", stations, geometry::kMinSolverStations, geometry::kMaxSolverStations);
+  io::require_count("fourier_terms", fourier_terms, 1, stations);
+  io::require_within("relaxation", relaxation, 0.0, true, 1.0, false);
+  io::require_within("residual_tolerance", residual_tolerance, 0.0, true, 1.0, true);
+  io::require_within("marginal_tolerance", marginal_tolerance, 0.0, false, 1.0, true);
+  io::require_count("max_iterations", max_iterations, 1, std::numeric_limits<long long>::max());
+}
+
 ThesisLiftingLine::ThesisLiftingLine(const geometry::Plate& plate, const SectionLaw& law, ThesisOptions options)
     : law_(law), options_(options) {
+  options_.validate();
   if (options_.stations % 2 == 0) ++options_.stations;
   AEROBAT_ASSERT(options_.stations >= 3, "thesis solver needs >= 3 stations");
   AEROBAT_ASSERT(options_.fourier_terms >= 1 && options_.fourier_terms <= options_.stations,

@@ -2,6 +2,7 @@
 #include "aerobat/geometry/planform.h"
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/math/scalar.h"
 
 #include <algorithm>
@@ -145,6 +146,12 @@ const io::NameTable<LiftingLineKind>& lifting_line_names() {
 }
 
 const char* to_string(LiftingLineKind kind) { return io::name_of(lifting_line_names(), kind).c_str(); }
+
+void SolverSettings::validate() const {
+  io::require_count("stations", stations, kMinSolverStations, kMaxSolverStations);
+  io::require_count("fourier_terms", fourier_terms, 1, stations);
+  io::require_count("regularised_terms", regularised_terms, 1, stations);
+}
 
 // --- Surface -------------------------------------------------------------------------------------
 

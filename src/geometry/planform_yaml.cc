@@ -38,8 +38,6 @@ using io::yaml::positive;
 using io::yaml::sequence;
 using io::yaml::vector3;
 
-constexpr int kMinSolverStations = 8;
-constexpr int kMaxSolverStations = 2000;
 /// Slack of the inertia triangle inequality, as a fraction of the trace: a lamina has Izz = Ixx + Iyy
 /// exactly, and moments rounded to three significant figures can miss that by about 0.4 % of the trace.
 constexpr double kInertiaTriangleSlack = 5e-3;

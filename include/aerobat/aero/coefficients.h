@@ -36,6 +36,8 @@ AerodynamicConstants collect_constants(const geometry::Planform& planform, const
 
 /// Runs the planform's own lifting-line sweep (newton solver, its stations, section law and lifting
 /// line, alpha 0:90:1 deg) and fits every plate: what `aerobat fit` computes with its defaults.
+/// @throws InputError if the planform's solver settings are out of range (SolverSettings::validate, the
+///         fields named "solver.<field>").
 std::vector<PlateCoefficients> fit_planform(const geometry::Planform& planform);
 
 /// collect_constants(fit_planform(planform)): the constants the flight models need, in memory.

@@ -38,6 +38,7 @@ class MultiSurfaceLiftingLine {
  public:
   /// @param stations_per_surface  n >= 2 segments (control points) on every surface
   /// The plate and law must outlive this object.
+  /// @throws InputError if the options are out of range (NewtonOptions::validate).
   MultiSurfaceLiftingLine(const geometry::Plate& plate, int stations_per_surface, const SectionLaw& law,
                           NewtonOptions options = {});
 

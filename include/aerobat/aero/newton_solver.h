@@ -18,6 +18,9 @@ struct NewtonOptions {
   /// Solve plates whose chord is symmetric about the span centre in the symmetric subspace
   /// (half the unknowns). Past the section-law peak this excludes asymmetric solutions by design.
   bool use_symmetry = true;
+  /// tolerance in (0, 1), max_iterations >= 1, max_backtracks >= 0, reuse_contraction in [0, 1].
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 /// Discretised lifting line of one plate at a fixed number of stations. Construction precomputes the
@@ -26,6 +29,7 @@ class NewtonLiftingLine {
  public:
   /// @param stations  n >= 2 cosine-spaced collocation stations
   /// The plate and law must outlive this object.
+  /// @throws InputError if the options are out of range (NewtonOptions::validate).
   NewtonLiftingLine(const geometry::Plate& plate, int stations, const SectionLaw& law,
                     NewtonOptions options = {});
 

@@ -28,12 +28,18 @@ struct SweepOptions {
   double resolution_tolerance = 2e-3;
   bool regularise = true;     ///< return the regularised answer at flagged or unconverged angles
   int regularised_terms = 9;  ///< Fourier modes of the regularised answer
-  double max_continuation_step_rad = 2.0 * math::kPi / 180.0;
+  double max_continuation_step_rad = 2.0 * math::kPi / 180.0;  ///< finite and > 0
+  /// stations in [kMinSolverStations, kMaxSolverStations] (geometry/planform.h), newton valid
+  /// (NewtonOptions::validate, its fields named "newton.<field>"), resolution_tolerance in (0, 1),
+  /// regularised_terms in [1, kMaxSolverStations] (at most `stations` are used).
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 /// Fast, honest sweep of one plate. Returns one solution per requested angle, in the requested order.
 /// Angles must be finite and within [-pi/2, pi/2] (checked: InternalError otherwise; the CLI validates
 /// user input before calling).
+/// @throws InputError if the options are out of range (SweepOptions::validate).
 std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const SectionLaw& law,
                                         const std::vector<double>& alphas_rad, const SweepOptions& options);
 
@@ -42,10 +48,12 @@ std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const Sect
 /// relative change of C_N, floor 1e-3, and the RMS change of G with the coarse answer interpolated
 /// linearly in s on each surface, zero at its tips) and the regularised answer (regularised_terms sine
 /// modes per surface) at flagged or unconverged angles.
+/// @throws InputError if the options are out of range (SweepOptions::validate).
 std::vector<PlateSolution> sweep_multi_surface(const geometry::Plate& plate, const SectionLaw& law,
                                                const std::vector<double>& alphas_rad, const SweepOptions& options);
 
 /// Algorithm A.1 at each angle, each started as the thesis did (elliptic start), no continuation.
+/// @throws InputError if the options are out of range (ThesisOptions::validate).
 std::vector<PlateSolution> sweep_thesis(const geometry::Plate& plate, const SectionLaw& law,
                                         const std::vector<double>& alphas_rad, const ThesisOptions& options);
 

@@ -19,11 +19,17 @@ struct ThesisOptions {
   double marginal_tolerance = 1e-4;  ///< or when |dr| < 0.01 % (the text; the listing says 0.1 %)
   int max_iterations = 20000;
   bool elliptic_start = true;  ///< A_1 = 1, others 0 (the thesis's start); false: start from all zeros
+  /// stations in [kMinSolverStations, kMaxSolverStations] (geometry/planform.h), fourier_terms in
+  /// [1, stations], relaxation in (0, 1], residual_tolerance in (0, 1), marginal_tolerance in [0, 1) (0: the
+  /// marginal-gain rule off), max_iterations >= 1.
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 class ThesisLiftingLine {
  public:
   /// The plate and law must outlive this object.
+  /// @throws InputError if the options are out of range (ThesisOptions::validate).
   ThesisLiftingLine(const geometry::Plate& plate, const SectionLaw& law, ThesisOptions options = {});
 
   /// Runs algorithm A.1 at one angle. The status distinguishes the residual rule (kConverged) from the

@@ -132,13 +132,23 @@ enum class LiftingLineKind { kMerged, kMultiSurface };
 const io::NameTable<LiftingLineKind>& lifting_line_names();
 const char* to_string(LiftingLineKind kind);
 
+/// The fewest span-wise stations a planform's solver (and the command line's -n) may ask for: also the
+/// resolution check's own floor, max(8, n / 2) (aero/sweep.h; docs/planform-format.md, `solver.stations`).
+constexpr int kMinSolverStations = 8;
+/// The most span-wise stations, and Fourier terms, a planform's solver (and the command line) may ask for.
+constexpr int kMaxSolverStations = 2000;
+
 /// Discretisation settings stored with the planform.
 struct SolverSettings {
-  int stations = 80;        ///< span-wise collocation stations per plate for the fast solver (>= 8)
-  int fourier_terms = 5;    ///< N of the thesis solver (algorithm A.1), >= 1
-  int regularised_terms = 9;///< Fourier terms of the regularised answer where the problem is ill-posed
+  int stations = 80;        ///< span-wise collocation stations per plate for the fast solver, in [8, 2000]
+  int fourier_terms = 5;    ///< N of the thesis solver (algorithm A.1), in [1, stations]
+  /// Fourier terms of the regularised answer where the problem is ill-posed, in [1, stations].
+  int regularised_terms = 9;
   SectionLawKind section_law = SectionLawKind::kFlatPlate;
   LiftingLineKind lifting_line = LiftingLineKind::kMerged;  ///< multi_surface: `stations` per surface
+  /// The planform reader's rules (kMinSolverStations, kMaxSolverStations, terms <= stations), for settings
+  /// built in code. @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 struct Planform {
