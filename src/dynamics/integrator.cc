@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
+
+#include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 
 namespace aerobat::dynamics {
 
@@ -46,8 +50,21 @@ constexpr std::array<double, 7> kB4 = {5179.0 / 57600, 0.0, 7571.0 / 16695, 393.
 
 }  // namespace
 
+void AdaptiveOptions::validate() const {
+  io::require_within("relative_tolerance", relative_tolerance, 0.0, true, 1.0, true);
+  io::require_finite_non_negative("absolute_tolerance", absolute_tolerance);
+  io::require_finite_positive("min_step_s", min_step_s);
+  if (!(std::isfinite(max_step_s) && max_step_s >= min_step_s)) {
+    throw InputError("", 0, "max_step_s", "must be finite and >= min_step_s (" + io::number_text(min_step_s) + " s)",
+                     io::number_text(max_step_s));
+  }
+  io::require_within("initial_step_s", initial_step_s, min_step_s, false, max_step_s, false);
+  io::require_count("max_steps", max_steps, 1, std::numeric_limits<long long>::max());
+}
+
 AdaptiveResult integrate_adaptive(const DynamicsFunction& f, double t0, const RigidBodyState& x0, double t1,
                                   const AdaptiveOptions& o) {
+  o.validate();
   AdaptiveResult result;
   Vector13 x = pack(x0);
   double t = t0;

@@ -4,6 +4,7 @@
 
 #include "aerobat/dynamics/rigid_body.h"
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 
 namespace aerobat::dynamics {
 
@@ -33,8 +34,20 @@ bool RigidBodyState::valid() const {
          std::abs(q_IB.norm() - 1.0) < kQuaternionNormTolerance;
 }
 
+void VehicleOptions::validate() const {
+  if (!max_moment_B_Nm) return;
+  for (int i = 0; i < 3; ++i) {
+    const double limit = (*max_moment_B_Nm)[i];
+    if (!(limit > 0.0)) {
+      throw InputError("", 0, "max_moment_B_Nm", "every moment limit must be > 0 (infinity: no clamp)",
+                       io::number_text(limit));
+    }
+  }
+}
+
 Vehicle::Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroModel> aero, VehicleOptions options)
     : propeller_(PropellerModel::from_planform(planform, options.wake)), aero_(std::move(aero)), options_(options) {
+  options_.validate();
   if (!planform.mass) {
     throw InputError(planform.source_file, 0, "mass_properties", "the flight models need mass properties");
   }
@@ -42,9 +55,6 @@ Vehicle::Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroM
   mass_kg_ = planform.mass->mass_kg;
   J_ = planform.mass->inertia_B_kg_m2;
   J_inverse_ = J_.inverse();
-  if (options_.max_moment_B_Nm && !((options_.max_moment_B_Nm->array() > 0.0).all())) {
-    throw InputError("", 0, "max_moment_B_Nm", "every moment limit must be > 0");
-  }
 }
 
 Inputs Vehicle::saturate(const Inputs& in) const {

@@ -36,12 +36,14 @@ RigidBodyState rk4_step(const Dynamics& f, double t, const RigidBodyState& x, do
 }
 
 struct AdaptiveOptions {
-  double relative_tolerance = 1e-9;
-  double absolute_tolerance = 1e-12;
-  double initial_step_s = 1e-3;
-  double min_step_s = 1e-10;
-  double max_step_s = 0.1;
-  long max_steps = 10000000;
+  double relative_tolerance = 1e-9;   ///< of the error norm, in (0, 1)
+  double absolute_tolerance = 1e-12;  ///< of the error norm, finite and >= 0
+  double initial_step_s = 1e-3;       ///< in [min_step_s, max_step_s]
+  double min_step_s = 1e-10;          ///< the run fails below it; finite and > 0
+  double max_step_s = 0.1;            ///< finite and >= min_step_s
+  long max_steps = 10000000;          ///< accepted plus rejected steps, >= 1
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 struct AdaptiveResult {
@@ -54,6 +56,7 @@ using DynamicsFunction = std::function<StateDerivative(double, const RigidBodySt
 
 /// Integrates from t0 to t1 with Dormand-Prince 5(4) and an error norm mixing relative and absolute
 /// tolerances over all 13 state components. Never returns an unflagged failure.
+/// @throws InputError if the options are out of range (AdaptiveOptions::validate).
 AdaptiveResult integrate_adaptive(const DynamicsFunction& f, double t0, const RigidBodyState& x0, double t1,
                                   const AdaptiveOptions& options = {});
 

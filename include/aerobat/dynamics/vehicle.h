@@ -31,14 +31,17 @@ struct VehicleOptions {
   WakeModel wake = WakeModel::kStatic;
   bool gyroscopic = true;            ///< include J_r w_r in eq. 3.6
   bool saturate_thrust = false;      ///< clamp thrust to [0, max_thrust_N] of the planform
-  std::optional<Eigen::Vector3d> max_moment_B_Nm;  ///< clamp each body-moment component to +-limit
+  std::optional<Eigen::Vector3d> max_moment_B_Nm;  ///< clamp each body-moment component to +-limit (> 0)
   /// Default: the aerodynamic model's moment acts on the body beside the commanded one.
   MomentPremise moment = MomentPremise::kAirframeUnmodelled;
+  /// @throws InputError naming max_moment_B_Nm and the first limit that is not > 0 (infinity: no clamp).
+  void validate() const;
 };
 
 class Vehicle {
  public:
-  /// @throws InputError if the planform lacks mass properties or a propeller, or if `aero` is null.
+  /// @throws InputError if the planform lacks mass properties or a propeller, or the options are out of
+  ///         range (VehicleOptions::validate); InternalError if `aero` is null.
   Vehicle(const geometry::Planform& planform, std::shared_ptr<const AeroModel> aero, VehicleOptions options = {});
 
   /// Time derivative of the state under the (saturated) inputs.
