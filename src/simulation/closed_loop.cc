@@ -2,13 +2,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "aerobat/dynamics/integrator.h"
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/math/rk4.h"
 #include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
+
+void EstimatorNoise::validate() const {
+  io::require_finite_non_negative("position_m", position_m);
+  io::require_finite_non_negative("velocity_mps", velocity_mps);
+  io::require_finite_non_negative("attitude_rad", attitude_rad);
+  io::require_finite_non_negative("rate_radps", rate_radps);
+}
+
+Estimator::Estimator(EstimatorNoise noise) : noise_(noise), rng_(noise.seed) { noise_.validate(); }
 
 dynamics::RigidBodyState Estimator::measure(const dynamics::RigidBodyState& truth) {
   if (!noise_.any()) return truth;
@@ -50,6 +61,33 @@ ExtendedDerivative rk4_weighted_sum(const ExtendedDerivative& k1, const Extended
 
 }  // namespace
 
+void ClosedLoopOptions::validate() const {
+  io::require_finite_positive("dt_s", dt_s);
+  io::require_finite_positive("duration_s", duration_s);
+  const double steps = duration_s / dt_s;
+  if (!(steps >= 1.0 && steps <= kMaxSteps)) {
+    throw InputError("", 0, "duration_s", "duration_s / dt_s must give between 1 and 10^8 steps",
+                     "duration_s " + io::number_text(duration_s) + " / dt_s " + io::number_text(dt_s) + " = " +
+                         io::number_text(steps));
+  }
+  const std::pair<const char*, double> bounds[] = {{"lost_position_m", lost_position_m},
+                                                   {"lost_rate_radps", lost_rate_radps},
+                                                   {"lost_attitude_s", lost_attitude_s},
+                                                   {"lost_limit_s", lost_limit_s},
+                                                   {"lost_thrust_N", lost_thrust_N},
+                                                   {"lost_moment_Nm", lost_moment_Nm}};
+  for (const auto& [name, bound] : bounds) io::require_positive_bound(name, bound);
+  const std::pair<const char*, const Eigen::Vector3d*> offsets[] = {
+      {"initial_position_offset_m", &initial_position_offset_m},
+      {"initial_velocity_offset_I_mps", &initial_velocity_offset_I_mps},
+      {"initial_attitude_offset_B_rad", &initial_attitude_offset_B_rad}};
+  for (const auto& [name, offset] : offsets) {
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite((*offset)[i])) throw InputError("", 0, name, "must be finite", io::number_text((*offset)[i]));
+    }
+  }
+}
+
 const char* to_string(Termination termination) {
   switch (termination) {
     case Termination::kCompleted: return "completed";
@@ -62,13 +100,7 @@ const char* to_string(Termination termination) {
 ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::BacksteppingController& controller,
                                  const control::Trajectory& trajectory, Estimator& estimator,
                                  const ClosedLoopOptions& o, const std::function<void(const StepRecord&)>& on_step) {
-  if (!(o.dt_s > 0.0) || !(o.duration_s > 0.0)) {
-    throw InputError("", 0, "simulation", "dt_s and duration_s must be > 0");
-  }
-  if (!(o.duration_s / o.dt_s >= 1.0 && o.duration_s / o.dt_s <= 1e8)) {  // scenario.h's kMaxSteps
-    throw InputError("", 0, "simulation", "duration_s / dt_s must give between 1 and 10^8 steps",
-                     std::to_string(o.duration_s / o.dt_s));
-  }
+  o.validate();
   // Initial state: on the reference, in the look-up's attitude, thrust and rates.
   const control::TrajectorySample ref0 = trajectory.sample(0.0);
   control::ControllerInput probe;
@@ -97,12 +129,7 @@ ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Backst
   x.T1 = probe.thrust_rate_Nps;
 
   ClosedLoopResult result;
-  const double step_count = std::round(o.duration_s / o.dt_s);
-  if (!(step_count >= 1.0 && step_count <= 1e9)) {
-    throw InputError("", 0, "simulation", "duration_s / dt_s must give between 1 and 1e9 steps",
-                     std::to_string(o.duration_s) + " s / " + std::to_string(o.dt_s) + " s");
-  }
-  const long steps = static_cast<long>(step_count);
+  const long steps = static_cast<long>(std::round(o.duration_s / o.dt_s));  // in [1, kMaxSteps]: validate()
   // The first loss: recorded once; the run stops there when the options say so.
   auto lose = [&](double t, const std::string& why) {
     if (result.termination != Termination::kCompleted) return;

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/files.h"
 #include "aerobat/math/scalar.h"
@@ -60,6 +61,7 @@ std::vector<CompareCase> expand_comparison(const std::vector<Scenario>& scenario
                                            const std::vector<PlantKind>& plants,
                                            const std::vector<dynamics::MomentPremise>& moments,
                                            const std::vector<CompareOption>& options, const CompareSettings& settings) {
+  settings.validate();
   std::vector<CompareCase> cases;
   for (const Scenario& base : scenarios) {
     const std::vector<std::string> rules = lookups.empty() ? std::vector<std::string>{base.lookup} : lookups;
@@ -93,6 +95,13 @@ std::vector<CompareCase> expand_comparison(const std::vector<Scenario>& scenario
     }
   }
   return cases;
+}
+
+void CompareSettings::validate() const {
+  dynamics::VehicleOptions saturation;  // the vehicle's own rule for the limits the option gives it
+  saturation.max_moment_B_Nm = max_moment_B_Nm;
+  saturation.validate();
+  io::validate_member("noise", noise);
 }
 
 void VariantGrid::validate() const {

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
@@ -52,7 +53,14 @@ dynamics::RigidBodyState LogData::state(std::size_t row) const {
   return s;
 }
 
+void LogReadOptions::validate() const {
+  if (!(max_gap_ratio > 1.0)) {
+    throw InputError("", 0, "max_gap_ratio", "must be > 1 (infinity: no gap check)", io::number_text(max_gap_ratio));
+  }
+}
+
 LogData parse_log(const std::string& text, const std::string& source, const LogReadOptions& options) {
+  options.validate();
   LogData log;
   log.source = source;
   std::istringstream in(io::yaml::normalise_line_ends(text));

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
@@ -176,6 +177,18 @@ Shard parse_shard(const std::string& text, const std::string& field) {
   return {i, n};
 }
 
+void MonteCarloSpec::validate() const {
+  io::require_size("runs", runs, 1, kMaxMonteCarloRuns);
+  io::require_finite_non_negative("max_position_error_m", max_position_error_m);
+  io::require_finite_non_negative("max_velocity_error_mps", max_velocity_error_mps);
+  io::require_finite_non_negative("max_attitude_error_rad", max_attitude_error_rad);
+  io::require_within("k_fraction", k_fraction, 0.0, false, 1.0, true);
+  io::require_within("mass_fraction", mass_fraction, 0.0, false, 1.0, true);
+  io::require_within("inertia_fraction", inertia_fraction, 0.0, false, 1.0, true);
+  io::validate_member("noise", noise);
+  io::require_finite_positive("success_position_error_m", success_position_error_m);
+}
+
 MonteCarloRun draw_run(const MonteCarloSpec& s, std::size_t index) {
   SplitMix64 g(SplitMix64(s.seed).next() + 0xD1B54A32D192ED03ull * (static_cast<std::uint64_t>(index) + 1));
   MonteCarloRun r;
@@ -195,6 +208,7 @@ MonteCarloRun draw_run(const MonteCarloSpec& s, std::size_t index) {
 
 std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,
                                            unsigned threads, const ProgressCallback& progress) {
+  spec.validate();
   if (!(scenario.options.duration_s > scenario.transient_s)) {
     throw InputError(scenario.source_file, 0, "simulation.transient_s",
                      "Monte Carlo judges success after the transient: it must end before the run does (duration " +

@@ -15,14 +15,17 @@ namespace aerobat::simulation {
 
 /// Zero-mean Gaussian measurement noise (standard deviations); all zero: the true state.
 struct EstimatorNoise {
-  double position_m = 0.0, velocity_mps = 0.0, attitude_rad = 0.0, rate_radps = 0.0;
+  double position_m = 0.0, velocity_mps = 0.0, attitude_rad = 0.0, rate_radps = 0.0;  ///< each finite and >= 0
   unsigned seed = 1;
   bool any() const { return position_m > 0 || velocity_mps > 0 || attitude_rad > 0 || rate_radps > 0; }
+  /// @throws InputError naming the first standard deviation that is not finite and >= 0, and its value.
+  void validate() const;
 };
 
 class Estimator {
  public:
-  explicit Estimator(EstimatorNoise noise) : noise_(noise), rng_(noise.seed) {}
+  /// @throws InputError if the noise is out of range (EstimatorNoise::validate).
+  explicit Estimator(EstimatorNoise noise);
   dynamics::RigidBodyState measure(const dynamics::RigidBodyState& truth);
 
  private:
@@ -31,9 +34,13 @@ class Estimator {
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
+/// The most steps one run may take: 10^8 (a day of flight at 1 ms; beyond it duration_s / dt_s is a
+/// typo, and std::lround of it would overflow long for dt_s = 1e-300).
+constexpr double kMaxSteps = 1e8;
+
 struct ClosedLoopOptions {
-  double dt_s = 1e-3;
-  double duration_s = 10.0;
+  double dt_s = 1e-3;        ///< finite and > 0
+  double duration_s = 10.0;  ///< finite and > 0, and duration_s / dt_s within [1, kMaxSteps]
   /// Evaluate the controller at every Runge-Kutta stage on the true state (the continuous-time closed
   /// loop, used to check the Lyapunov decrease); otherwise hold its output over each step (sampled
   /// control, as on the aircraft) and feed it the estimator's state.
@@ -52,6 +59,9 @@ struct ClosedLoopOptions {
   Eigen::Vector3d initial_position_offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_velocity_offset_I_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_attitude_offset_B_rad = Eigen::Vector3d::Zero();
+  /// dt_s and duration_s as above, every lost_* bound > 0 (infinity: no bound), the initial offsets finite.
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 /// One step's record, at its start time.
@@ -87,7 +97,8 @@ struct ClosedLoopResult {
 /// and runs to `duration_s`, calling `on_step` for every step. Never throws on divergence or loss:
 /// reports them. A NumericalError from the plant or the controller is a divergence; an InputError or an
 /// InternalError raised inside the run is a bug and propagates.
-/// @throws InputError if dt_s or duration_s is not > 0, or the run would have no step or more than 1e9.
+/// @throws InputError if the options are out of range (ClosedLoopOptions::validate: e.g. dt_s not > 0, or
+///         no step or more than kMaxSteps).
 ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::BacksteppingController& controller,
                                  const control::Trajectory& trajectory, Estimator& estimator,
                                  const ClosedLoopOptions& options, const std::function<void(const StepRecord&)>& on_step);

@@ -21,8 +21,12 @@ namespace aerobat::simulation {
 
 /// The settings of the named options: the actuator limits of "saturation" and the sensor noise of "noise".
 struct CompareSettings {
-  Eigen::Vector3d max_moment_B_Nm = Eigen::Vector3d::Constant(0.1);  ///< per-axis moment limit [N m]
+  Eigen::Vector3d max_moment_B_Nm = Eigen::Vector3d::Constant(0.1);  ///< per-axis moment limit [N m], each > 0
   EstimatorNoise noise{0.01, 0.05, 0.5 * math::kPi / 180.0, 0.02, 1};
+  /// Each moment limit > 0 (infinity: no clamp), the noise valid (EstimatorNoise::validate, its fields
+  /// named "noise.<field>").
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 /// One option of a comparison: what is changed from the scenario as written.
@@ -49,6 +53,7 @@ struct CompareCase {
 
 /// Every combination, in the order scenario, look-up rule, plant, moment premise, option. An empty
 /// `lookups` keeps each scenario's own rule; an empty `moments` each scenario's own premise.
+/// @throws InputError if the settings are out of range (CompareSettings::validate).
 std::vector<CompareCase> expand_comparison(const std::vector<Scenario>& scenarios, const std::vector<std::string>& lookups,
                                            const std::vector<PlantKind>& plants,
                                            const std::vector<dynamics::MomentPremise>& moments,

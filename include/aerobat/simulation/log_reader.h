@@ -34,6 +34,8 @@ struct LogReadOptions {
   /// same pass and checked like them; a missing one is an error saying `extra_columns_reason`.
   std::vector<LogColumn> extra_columns;
   std::string extra_columns_reason = "needed by the caller";
+  /// @throws InputError naming max_gap_ratio and its value if it is not > 1.
+  void validate() const;
 };
 
 /// A log read back, column by column over the kept rows.
@@ -60,9 +62,9 @@ class LogData {
   std::array<bool, kLogColumnCount> read_{};
 };
 
-/// @throws InputError naming the file, line, column and value: missing file or columns, unparsable or
-///         non-finite numbers (unless dropped), non-increasing time, gaps, fewer than 10 rows, a
-///         quaternion far from unit norm.
+/// @throws InputError if the options are out of range (LogReadOptions::validate), or naming the file,
+///         line, column and value: missing file or columns, unparsable or non-finite numbers (unless
+///         dropped), non-increasing time, gaps, fewer than 10 rows, a quaternion far from unit norm.
 LogData parse_log(const std::string& text, const std::string& source, const LogReadOptions& options = {});
 LogData load_log(const std::string& path, const LogReadOptions& options = {});
 

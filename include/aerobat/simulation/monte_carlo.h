@@ -18,26 +18,33 @@ namespace aerobat::simulation {
 /// each scale uniform in [1 - p, 1 + p] for a fraction p. Noise: the standard deviations below, with a
 /// per-run seed.
 struct MonteCarloSpec {
-  std::size_t runs = 100;
+  std::size_t runs = 100;  ///< in [1, kMaxMonteCarloRuns]
   std::uint64_t seed = 1;
+  // The largest initial errors, each finite and >= 0.
   double max_position_error_m = 0.5;
   double max_velocity_error_mps = 0.5;
   double max_attitude_error_rad = 20.0 * math::kPi / 180.0;
+  // The parameter errors' fractions p, each in [0, 1) (a scale 1 - p stays > 0).
   double k_fraction = 0.10;        ///< each of k_h, k_hp, k_v, k_vp
   double mass_fraction = 0.05;
   double inertia_fraction = 0.10;  ///< one scale for the whole tensor (keeps it physical)
   EstimatorNoise noise{0.01, 0.05, 0.5 * math::kPi / 180.0, 0.02, 1};
   /// A run succeeds when it does not diverge and its position error stays below this after the
-  /// scenario's transient_s.
+  /// scenario's transient_s. Finite and > 0.
   double success_position_error_m = 0.5;
+  /// @throws InputError naming the first field outside its range (the noise's as "noise.<field>") and its value.
+  void validate() const;
 };
+
+/// The largest campaign: the command line's -n range (10^7 runs).
+constexpr std::size_t kMaxMonteCarloRuns = 10000000;
 
 /// Shard i of n (1-based): runs [floor(N (i-1) / n), floor(N i / n)).
 struct Shard {
   std::size_t index = 1, count = 1;
 };
-/// The largest shard count: the CLI's largest campaign (10^7 runs), one run per shard.
-constexpr std::size_t kMaxShards = 10000000;
+/// The largest shard count: the largest campaign, one run per shard.
+constexpr std::size_t kMaxShards = kMaxMonteCarloRuns;
 /// Parses "i/n" with 1 <= i <= n <= kMaxShards, both written in decimal digits only (no sign, no
 /// wrap-around). @throws InputError naming `field` and the value.
 Shard parse_shard(const std::string& text, const std::string& field);
@@ -64,7 +71,8 @@ MonteCarloRun draw_run(const MonteCarloSpec& spec, std::size_t index);
 
 /// Runs the shard's part of the campaign on `threads` threads; results ordered by run index. A
 /// diverging run is a failed run, not an error.
-/// @throws InputError naming the scenario file and field if the run ends before its transient_s (success
+/// @throws InputError if the spec is out of range (MonteCarloSpec::validate);
+///         naming the scenario file and field if the run ends before its transient_s (success
 ///         could not be judged), if noise is asked of a controller run at every RK stage, or if the
 ///         scenario's planform or coefficients file is bad.
 std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,

@@ -69,11 +69,7 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
 
-/// The most steps one run may take: 10^8 (a day of flight at 1 ms; beyond it duration_s / dt_s is a
-/// typo, and std::lround of it would overflow long for dt_s = 1e-300).
-constexpr double kMaxSteps = 1e8;
-
-/// Checks that duration_s / dt_s gives between 1 and kMaxSteps steps (issue 13: dt_s = 1e-300 or a
+/// Checks that duration_s / dt_s gives between 1 and kMaxSteps (closed_loop.h) steps (issue 13: dt_s = 1e-300 or a
 /// duration of 1e-12 s flew "0 steps" with exit 0).
 /// @throws InputError(source, 0, field, ...) naming both values otherwise
 void check_step_count(const ClosedLoopOptions& options, const std::string& source, const std::string& field);
