@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/data_dir.h"
@@ -183,6 +185,12 @@ std::string read_library_file(const std::string& path) {
 
 }  // namespace
 
+void ReplayOptions::validate() const {
+  io::require_finite_positive("max_frame_rate_hz", max_frame_rate_hz);
+  io::require_size("max_frames", max_frames, 2, std::numeric_limits<std::size_t>::max());
+  io::require_size("strip_bins", strip_bins, 10, std::numeric_limits<std::size_t>::max());
+}
+
 std::string viewer_directory(const ReplayOptions& options) {
   if (!options.viewer_dir.empty()) return options.viewer_dir;
   if (const char* env = std::getenv("AEROBAT_VIEWER_DIR"); env && *env) return env;
@@ -195,11 +203,7 @@ std::string viewer_directory(const ReplayOptions& options) {
 
 std::string replay_html(const std::string& log_path, const geometry::Planform& planform, const ReplayOptions& o,
                         ReplayFrames* frames_out) {
-  if (!(o.max_frame_rate_hz > 0.0)) {
-    throw InputError("", 0, "max_frame_rate_hz", "must be > 0", std::to_string(o.max_frame_rate_hz));
-  }
-  if (o.max_frames < 2) throw InputError("", 0, "max_frames", "must be >= 2", std::to_string(o.max_frames));
-  if (o.strip_bins < 10) throw InputError("", 0, "strip_bins", "must be >= 10", std::to_string(o.strip_bins));
+  o.validate();
 
   // The page's files first: a missing three.js is reported before the log is read.
   const std::string dir = viewer_directory(o);

@@ -30,6 +30,9 @@ struct ReplayOptions {
   std::string viewer_dir;
   /// Page title; "" = "<aircraft> replay: <log file name>".
   std::string title;
+  /// max_frame_rate_hz finite and > 0, max_frames >= 2, strip_bins >= 10.
+  /// @throws InputError naming the first field outside its range and its value.
+  void validate() const;
 };
 
 /// The log, thinned for display, with the derived quantities the page draws.
@@ -43,8 +46,9 @@ struct ReplayFrames {
 /// Reads the log with the flight-log reader (identification/flight_log.h) plus the replay's own
 /// columns (ref_x_m, ref_y_m, ref_z_m, ref_beta_deg, qd_w..qd_z, err_m, att_err_deg, wdot_radps2), checks
 /// the provenance fingerprint against `planform` and builds the page.
-/// @throws aerobat::InputError naming file, line, column and value: missing columns, bad numbers, a
-///         log recorded for another planform, a planform without mass properties, a missing three.js.
+/// @throws aerobat::InputError if the options are out of range (ReplayOptions::validate), or naming file,
+///         line, column and value: missing columns, bad numbers, a log recorded for another planform, a
+///         planform without mass properties, a missing three.js.
 std::string replay_html(const std::string& log_path, const geometry::Planform& planform,
                         const ReplayOptions& options = {}, ReplayFrames* frames = nullptr);
 
