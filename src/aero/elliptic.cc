@@ -6,6 +6,16 @@
 
 namespace aerobat::aero {
 
+namespace {
+
+/// |f'(a_eff)| at most this is a fold of the branch: Newton's step would leave it.
+constexpr double kFoldSlope = 1e-12;
+/// Newton on a_eff stops at a step below this [rad] (elliptic.h: "tolerance 1e-15 rad"), a few units of
+/// rounding of an angle near 1 rad.
+constexpr double kNewtonStep_rad = 1e-15;
+
+}  // namespace
+
 EllipticWingAnswer elliptic_wing_flat_plate(double alpha, double AR) {
   // f(x) = x - atan2(sin a - sin(2x) / AR, cos a) = 0 for x = a_eff (C_L / (pi AR) = sin(2x) / AR).
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(alpha) / (0.25 * math::kPi / 180.0))));
@@ -21,10 +31,10 @@ EllipticWingAnswer elliptic_wing_flat_plate(double alpha, double AR) {
       const double f = x - std::atan2(u, c);
       // d/dx atan2(u, c) = c u' / (u^2 + c^2) with u' = -2 cos(2x) / AR.
       const double df = 1.0 + c * 2.0 * std::cos(2.0 * x) / AR / (u * u + c * c);
-      if (!(std::abs(df) > 1e-12)) break;  // fold: the branch ends
+      if (!(std::abs(df) > kFoldSlope)) break;  // fold: the branch ends
       const double dx = -f / df;
       x += dx;
-      if (std::abs(dx) < 1e-15) {
+      if (std::abs(dx) < kNewtonStep_rad) {
         converged = true;
         break;
       }

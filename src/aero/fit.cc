@@ -11,6 +11,12 @@ namespace aerobat::aero {
 
 namespace {
 
+/// sin(2a) below this is zero: the angle is 0 or 90 deg to rounding and says nothing about k.
+constexpr double kSinTwoAlphaZero = 1e-12;
+/// Ceres's function, parameter and gradient tolerances of the one-parameter fit: the problem is linear,
+/// so the solve is taken to rounding.
+constexpr double kFitTolerance = 1e-15;
+
 /// Residual of C_L = k sin 2a at one angle (templated for Ceres's automatic differentiation).
 struct SinTwoAlphaResidual {
   SinTwoAlphaResidual(double alpha_rad, double lift) : sin_two_alpha(std::sin(2.0 * alpha_rad)), CL(lift) {}
@@ -53,7 +59,7 @@ double fit_sin_two_alpha_closed_form(const std::vector<double>& alphas, const st
 
 SinTwoAlphaFit fit_sin_two_alpha(const std::vector<double>& alphas, const std::vector<double>& CL) {
   int usable = 0;
-  for (double a : alphas) usable += std::abs(std::sin(2.0 * a)) > 1e-12;
+  for (double a : alphas) usable += std::abs(std::sin(2.0 * a)) > kSinTwoAlphaZero;
   if (usable < 2) {
     throw InputError("", 0, "--alpha", "the fit of C_L = k sin 2a needs at least 2 angles strictly between 0 and 90 deg",
                      std::to_string(usable) + " usable");
@@ -71,9 +77,9 @@ SinTwoAlphaFit fit_sin_two_alpha(const std::vector<double>& alphas, const std::v
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.function_tolerance = 1e-15;
-  options.parameter_tolerance = 1e-15;
-  options.gradient_tolerance = 1e-15;
+  options.function_tolerance = kFitTolerance;
+  options.parameter_tolerance = kFitTolerance;
+  options.gradient_tolerance = kFitTolerance;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);

@@ -8,14 +8,13 @@
 
 #include "aerobat/error.h"
 #include "aerobat/math/scalar.h"
+#include "solver_tolerances.h"
 
 namespace aerobat::aero {
 
 namespace {
 
 constexpr double kInvFourPi = 1.0 / (4.0 * math::kPi);
-/// Armijo constant of the backtracking line search on (1/2)|R|^2 (as the merged Newton solver).
-constexpr double kArmijo = 1e-4;
 /// Core of a surface's induction on itself, as a fraction of its span: a 0/0 guard only (it changes
 /// the velocity at the nearest control point, >= 1e-4 spans from a leg at 80 stations, by < 1e-8).
 constexpr double kSelfCoreFraction = 1e-8;
@@ -169,13 +168,14 @@ MultiSurfaceLiftingLine::MultiSurfaceLiftingLine(const geometry::Plate& plate, i
       bool same = true;
       for (int j = 0; same && j <= n; ++j) {
         const int a = surfaces_[k].node_begin + j, b = surfaces_[m].node_begin + (n - j);
-        const double tol = 1e-12 * std::max(1.0, stations_.span_m);
+        const double tol = tolerances::kMirror * std::max(1.0, stations_.span_m);
         same = std::abs(node_eta_[a] + node_eta_[b] - 2.0 * centre) <= tol &&
                std::abs(node_xi_[a] - node_xi_[b]) <= tol;
       }
       for (int i = 0; same && i < n; ++i) {
         const double c = stations_.chord_m[surfaces_[k].begin + i];
-        same = std::abs(c - stations_.chord_m[surfaces_[m].begin + (n - 1 - i)]) <= 1e-12 * std::max(1.0, c);
+        same = std::abs(c - stations_.chord_m[surfaces_[m].begin + (n - 1 - i)]) <=
+               tolerances::kMirror * std::max(1.0, c);
       }
       if (same) partner = m;
     }
@@ -343,7 +343,7 @@ PlateSolution MultiSurfaceLiftingLine::solve(double alpha_rad, const Eigen::Vect
   // solver's only answer, section "At 90 deg" of docs/lifting-line.md). Past the peak the problem has
   // other answers too (the legs, normal to the plate, then induce a chord-wise velocity); the zero one
   // is taken, as the merged solver's.
-  if (std::abs(std::cos(alpha_rad)) < 1e-12) g.setZero();
+  if (std::abs(std::cos(alpha_rad)) < tolerances::kCosineZero) g.setZero();
   Eigen::VectorXd w = Wn * g, t = Wt * g;
   Eigen::VectorXd R, e_n, e_t, delta, g_trial, w_trial, t_trial, R_trial;
   residual(alpha_rad, g, w, t, R, &e_n, &e_t);
@@ -382,7 +382,7 @@ PlateSolution MultiSurfaceLiftingLine::solve(double alpha_rad, const Eigen::Vect
         w_trial.noalias() = Wn * g_trial;
         t_trial.noalias() = Wt * g_trial;
         residual(alpha_rad, g_trial, w_trial, t_trial, R_trial, nullptr, nullptr);
-        if (all_finite(R_trial) && R_trial.squaredNorm() <= (1.0 - 2.0 * kArmijo * step) * merit) {
+        if (all_finite(R_trial) && R_trial.squaredNorm() <= (1.0 - 2.0 * tolerances::kArmijo * step) * merit) {
           accepted = true;
           break;
         }
@@ -469,7 +469,7 @@ PlateSolution MultiSurfaceLiftingLine::solve_truncated(double alpha_rad, int ter
   };
   auto norm_of = [&](const Eigen::VectorXd& r) { return r.lpNorm<Eigen::Infinity>() / mean_chord_m_; };
   evaluate(A, R, &e_n, &e_t);
-  double damping = 1e-3;
+  double damping = tolerances::kInitialDamping;
   sol.status = SolveStatus::kMaxIterations;
   int iteration = 0;
   const int max_iterations = 10 * options_.max_iterations;
@@ -481,7 +481,8 @@ PlateSolution MultiSurfaceLiftingLine::solve_truncated(double alpha_rad, int ter
     const Eigen::MatrixXd J = G_rep_of_A + e_n.asDiagonal() * w_of_A + e_t.asDiagonal() * t_of_A;
     const Eigen::VectorXd gradient = J.transpose() * R;
     const double scale = J.norm() * R.norm();
-    if (norm_of(R) <= options_.tolerance || gradient.lpNorm<Eigen::Infinity>() <= 1e-10 * scale) {
+    if (norm_of(R) <= options_.tolerance ||
+        gradient.lpNorm<Eigen::Infinity>() <= tolerances::kStationaryGradient * scale) {
       sol.status = SolveStatus::kConverged;
       break;
     }
@@ -490,19 +491,20 @@ PlateSolution MultiSurfaceLiftingLine::solve_truncated(double alpha_rad, int ter
     bool accepted = false;
     for (int k = 0; k <= options_.max_backtracks; ++k) {
       Eigen::MatrixXd damped = H;
-      damped.diagonal() += damping * H.diagonal().cwiseMax(1e-12 * H.diagonal().maxCoeff());
+      damped.diagonal() += damping * H.diagonal().cwiseMax(tolerances::kDiagonalFloor * H.diagonal().maxCoeff());
       const Eigen::VectorXd delta = damped.ldlt().solve(-gradient);
       evaluate(A + delta, R_trial, nullptr, nullptr);
       if (all_finite(R_trial) && R_trial.squaredNorm() < R.squaredNorm()) {
         A += delta;
-        damping = std::max(damping / 3.0, 1e-12);
+        damping = std::max(damping / 3.0, tolerances::kMinDamping);
         accepted = true;
         break;
       }
       damping *= 4.0;
     }
     if (!accepted) {
-      sol.status = gradient.lpNorm<Eigen::Infinity>() <= 1e-6 * scale ? SolveStatus::kConverged
+      sol.status = gradient.lpNorm<Eigen::Infinity>() <= tolerances::kStalledStationaryGradient * scale
+                    ? SolveStatus::kConverged
                                                                       : SolveStatus::kLineSearchFailed;
       break;
     }

@@ -7,6 +7,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/checks.h"
+#include "solver_tolerances.h"
 
 namespace aerobat::aero {
 
@@ -14,8 +15,6 @@ namespace {
 
 bool all_finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
-/// Armijo sufficient-decrease constant of the backtracking line search on (1/2)|R|^2.
-constexpr double kArmijo = 1e-4;
 
 }  // namespace
 
@@ -51,7 +50,7 @@ NewtonLiftingLine::NewtonLiftingLine(const geometry::Plate& plate, int stations,
   bool symmetric = options_.use_symmetry;
   for (int i = 0; symmetric && i < n; ++i) {
     const double c = stations_.chord_m[i], c_mirror = stations_.chord_m[n - 1 - i];
-    symmetric = std::abs(c - c_mirror) <= 1e-12 * std::max(1.0, std::abs(c));
+    symmetric = std::abs(c - c_mirror) <= tolerances::kMirror * std::max(1.0, std::abs(c));
   }
   unknowns_ = symmetric ? (n + 1) / 2 : n;
   reduced_downwash_ = downwash_.topLeftCorner(unknowns_, unknowns_);
@@ -168,7 +167,7 @@ PlateSolution NewtonLiftingLine::solve(double alpha_rad, const Eigen::VectorXd& 
         g_trial = g + step * delta;
         w_trial.noalias() = reduced_downwash_ * g_trial;
         residual(alpha_rad, g_trial, w_trial, R_trial, nullptr);
-        if (all_finite(R_trial) && R_trial.squaredNorm() <= (1.0 - 2.0 * kArmijo * step) * merit) {
+        if (all_finite(R_trial) && R_trial.squaredNorm() <= (1.0 - 2.0 * tolerances::kArmijo * step) * merit) {
           accepted = true;
           break;
         }
@@ -220,7 +219,7 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
     residual(alpha_rad, G_of_A * coeffs, w_of_A * coeffs, res, de);
   };
   evaluate(A, R, &e);
-  double damping = 1e-3;
+  double damping = tolerances::kInitialDamping;
   sol.status = SolveStatus::kMaxIterations;
   int iteration = 0;
   const int max_iterations = 10 * options_.max_iterations;
@@ -233,7 +232,8 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
     const Eigen::VectorXd gradient = J.transpose() * R;
     // Stationarity, scale-free: the residual is (numerically) orthogonal to the Jacobian's range.
     const double scale = J.norm() * R.norm();
-    if (residual_norm(R) <= options_.tolerance || gradient.lpNorm<Eigen::Infinity>() <= 1e-10 * scale) {
+    if (residual_norm(R) <= options_.tolerance ||
+        gradient.lpNorm<Eigen::Infinity>() <= tolerances::kStationaryGradient * scale) {
       sol.status = SolveStatus::kConverged;
       break;
     }
@@ -242,12 +242,12 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
     bool accepted = false;
     for (int k = 0; k <= options_.max_backtracks; ++k) {
       Eigen::MatrixXd damped = H;
-      damped.diagonal() += damping * H.diagonal().cwiseMax(1e-12 * H.diagonal().maxCoeff());
+      damped.diagonal() += damping * H.diagonal().cwiseMax(tolerances::kDiagonalFloor * H.diagonal().maxCoeff());
       const Eigen::VectorXd delta = damped.ldlt().solve(-gradient);
       evaluate(A + delta, R_trial, nullptr);
       if (all_finite(R_trial) && R_trial.squaredNorm() < R.squaredNorm()) {
         A += delta;
-        damping = std::max(damping / 3.0, 1e-12);
+        damping = std::max(damping / 3.0, tolerances::kMinDamping);
         accepted = true;
         break;
       }
@@ -256,7 +256,8 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
     if (!accepted) {
       // No decrease even at the largest damping (a tiny gradient step): stationary to working precision
       // if the gradient is small, a failure otherwise.
-      sol.status = gradient.lpNorm<Eigen::Infinity>() <= 1e-6 * scale ? SolveStatus::kConverged
+      sol.status = gradient.lpNorm<Eigen::Infinity>() <= tolerances::kStalledStationaryGradient * scale
+                    ? SolveStatus::kConverged
                                                                       : SolveStatus::kLineSearchFailed;
       break;
     }

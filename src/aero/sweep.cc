@@ -11,10 +11,23 @@
 #include "aerobat/error.h"
 #include "aerobat/io/checks.h"
 #include "aerobat/math/scalar.h"
+#include "solver_tolerances.h"
 
 namespace aerobat::aero {
 
 namespace {
+
+/// The slack on a continuation's step count: a gap that is a whole number of steps to rounding takes
+/// that many steps, not one more.
+constexpr double kStepCountSlack = 1e-9;
+/// The resolution check's floor on |C_N| in the relative change of C_N (SweepOptions::resolution_tolerance):
+/// near zero lift an absolute change of 1e-3 C_N is what counts.
+constexpr double kResolutionNormalForceFloor = 1e-3;
+/// The resolution check's floor on the RMS circulation, in chords per station: below it the
+/// circulation is at the solver's noise level (NewtonOptions::tolerance 1e-10 of a chord).
+constexpr double kCirculationNoiseChords = 1e-6;
+/// The slack on the angle's bound pi/2 [rad]: the rounding of an angle given in degrees and converted.
+constexpr double kHalfPiSlack_rad = 1e-12;
 
 /// The angles at which a continuation from alpha = 0 must stop to reach every target with steps no
 /// longer than max_step: 0, then the targets of one sign in order of magnitude, with intermediate
@@ -37,7 +50,7 @@ Path continuation_path(const std::vector<double>& alphas, double max_step, doubl
   path.target_index.push_back(-1);
   for (int index : order) {
     const double target = alphas[index];
-    const int gaps = static_cast<int>(std::ceil(std::abs(target - last) / max_step - 1e-9));
+    const int gaps = static_cast<int>(std::ceil(std::abs(target - last) / max_step - kStepCountSlack));
     for (int k = 1; k < gaps; ++k) {
       path.alpha_rad.push_back(last + (target - last) * k / gaps);
       path.target_index.push_back(-1);
@@ -125,10 +138,10 @@ class ResolutionCheck {
   double change(const PlateSolution& f, const PlateSolution& c) const {
     if (!f.converged() || !c.converged()) return std::numeric_limits<double>::infinity();
     const Eigen::VectorXd coarse_on_fine = modes_on_fine_ * coarse_.fourier_coefficients(c.G_m);
-    // Below 1e-6 chords the circulation is at the solver's noise level (tolerance 1e-10 of a chord).
-    const double G_scale = std::max(f.G_m.norm(), 1e-6 * fine_.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
+    const double G_scale =
+        std::max(f.G_m.norm(), kCirculationNoiseChords * fine_.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
     const double dG = (f.G_m - coarse_on_fine).norm() / G_scale;
-    const double dCN = std::abs(f.CN - c.CN) / std::max(std::abs(f.CN), 1e-3);
+    const double dCN = std::abs(f.CN - c.CN) / std::max(std::abs(f.CN), kResolutionNormalForceFloor);
     return std::max(dG, dCN);
   }
 
@@ -143,7 +156,7 @@ class ResolutionCheck {
 /// J = I + diag(e) D lose uniqueness. At exactly 90 deg cos(a) = 0, e = 0 and G = 0 is the one answer.
 bool past_section_peak(const SectionLaw& law, const PlateSolution& fine, const PlateSolution& coarse) {
   const PlateSolution& s = fine.a_eff_rad.size() > 0 ? fine : coarse;
-  const double cos_alpha = std::abs(std::cos(s.alpha_rad)) < 1e-12 ? 0.0 : std::cos(s.alpha_rad);
+  const double cos_alpha = std::abs(std::cos(s.alpha_rad)) < tolerances::kCosineZero ? 0.0 : std::cos(s.alpha_rad);
   for (int i = 0; i < s.a_eff_rad.size(); ++i) {
     if (law.dcl_da(s.a_eff_rad[i]) * cos_alpha < 0.0 && s.stations.chord_m[i] > 0.0) return true;
   }
@@ -152,7 +165,7 @@ bool past_section_peak(const SectionLaw& law, const PlateSolution& fine, const P
 
 void check_angles(const std::vector<double>& alphas) {
   for (double a : alphas) {
-    AEROBAT_ASSERT(std::isfinite(a) && std::abs(a) <= math::kHalfPi + 1e-12,
+    AEROBAT_ASSERT(std::isfinite(a) && std::abs(a) <= math::kHalfPi + kHalfPiSlack_rad,
                    "angle of attack " << a << " rad is outside [-pi/2, pi/2]");
   }
 }
@@ -269,9 +282,9 @@ double multi_surface_change(const MultiSurfaceLiftingLine& fine, const MultiSurf
     }
   }
   const double G_scale =
-      std::max(f.G_m.norm(), 1e-6 * fine.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
+      std::max(f.G_m.norm(), kCirculationNoiseChords * fine.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
   const double dG = (f.G_m - coarse_on_fine).norm() / G_scale;
-  const double dCN = std::abs(f.CN - c.CN) / std::max(std::abs(f.CN), 1e-3);
+  const double dCN = std::abs(f.CN - c.CN) / std::max(std::abs(f.CN), kResolutionNormalForceFloor);
   return std::max(dG, dCN);
 }
 

@@ -12,6 +12,10 @@ namespace aerobat::aero {
 
 namespace {
 
+/// The floor of |G'| in the relative residual r, in chords per station: r is defined at zero lift
+/// (alpha = 0), and a circulation this small is rounding.
+constexpr double kZeroLiftFloorChords = 1e-12;
+
 SpanStations uniform_stations(const geometry::Plate& plate, int n) {
   SpanStations st;
   st.span_m = plate.span_m();
@@ -95,8 +99,7 @@ PlateSolution ThesisLiftingLine::solve(double alpha_rad, const Eigen::VectorXd* 
   const int N = options_.fourier_terms;
   const double two_b = 2.0 * stations_.span_m;
   const double sin_a = std::sin(alpha_rad), cos_a = std::cos(alpha_rad);
-  // Floor of |G'| in the relative residual, so that r is defined at zero lift (alpha = 0).
-  const double floor = 1e-12 * std::sqrt(static_cast<double>(n)) * stations_.chord_m.maxCoeff();
+  const double floor = kZeroLiftFloorChords * std::sqrt(static_cast<double>(n)) * stations_.chord_m.maxCoeff();
 
   Eigen::VectorXd A = Eigen::VectorXd::Zero(N);
   if (A_initial) {
