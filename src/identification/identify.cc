@@ -22,6 +22,25 @@ namespace {
 
 using namespace shooting;  // NOLINT: the model and intervals of shooting.h
 
+/// Huber's reweighting stops when the estimate moves by less than this fraction of its norm (or of 1):
+/// settled to a few thousand units of rounding (docs/identification.md, "Robust loss").
+constexpr double kReweightingSettled = 1e-12;
+/// The floor on |r| in Huber's weight c s / |r|: keeps the weight finite for an equation fitted exactly.
+constexpr double kResidualFloor = 1e-300;
+/// Output error starts with the plate constants at least this [kg/m]: a negative start makes the wake
+/// terms' forces push along the flow and can keep the solver from ever recovering.
+constexpr double kMinStartConstant_kg_m = 1e-3;
+/// The slack on a node's spacing [s]: a time difference of node_interval_s to rounding still makes a node.
+constexpr double kNodeSpacingSlack_s = 1e-12;
+/// The continuity residuals' weight, times the measurement's 1 / sigma (docs/identification.md, section
+/// 4): a defect of 10^-3 sigma costs as much as a one-sigma measurement residual.
+constexpr double kContinuityWeight = 1e3;
+/// Ceres's function and gradient tolerances and its parameter tolerance (docs/identification.md,
+/// "Solver"): near the rounding of the cost and the parameters, so convergence means they stopped moving.
+constexpr double kSolverFunctionTolerance = 1e-14;
+constexpr double kSolverGradientTolerance = 1e-14;
+constexpr double kSolverParameterTolerance = 1e-12;
+
 std::vector<Parameter> named(const Model& m, const double* theta, const Eigen::VectorXd& errors) {
   std::vector<Parameter> out = {{"k_h", "kg/m"}, {"k_hp", "kg/m"}, {"k_v", "kg/m"}, {"k_vp", "kg/m"}};
   if (m.thrust_gain) out.push_back({"thrust_gain", "-"});
@@ -111,10 +130,12 @@ std::vector<Parameter> equation_error(const Model& m, const FlightLog& log, std:
     const Eigen::VectorXd r = A * x - b;
     const double s = std::max(robust_sigma(r), noise_floor_N);
     if (!(s > 0.0)) break;
-    for (Eigen::Index k = 0; k < r.size(); ++k) weight[k] = std::min(1.0, kHuberC * s / std::max(std::abs(r[k]), 1e-300));
+    for (Eigen::Index k = 0; k < r.size(); ++k) {
+      weight[k] = std::min(1.0, kHuberC * s / std::max(std::abs(r[k]), kResidualFloor));
+    }
     const Eigen::VectorXd sw = weight.cwiseSqrt();
     const Eigen::VectorXd next = (sw.asDiagonal() * A).colPivHouseholderQr().solve(sw.asDiagonal() * b);
-    const bool settled = (next - x).norm() <= 1e-12 * std::max(1.0, x.norm());
+    const bool settled = (next - x).norm() <= kReweightingSettled * std::max(1.0, x.norm());
     x = next;
     if (settled) break;
   }
@@ -250,7 +271,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   // Output error starts from the equation-error estimate, with the plate constants floored at a small
   // positive value: a negative start (noisy accelerations, little excitation) makes the wake terms'
   // forces push along the flow and can keep the solver from ever recovering.
-  for (int i = 0; i < 4; ++i) theta[static_cast<std::size_t>(i)] = std::max(theta[static_cast<std::size_t>(i)], 1e-3);
+  for (std::size_t i = 0; i < 4; ++i) theta[i] = std::max(theta[i], kMinStartConstant_kg_m);
   result.parameters = result.equation_error;
   result.solver_report = "linear least squares (equation error)";
   result.converged = true;
@@ -271,7 +292,8 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t row : result.outlier_rows) flagged[row] = true;
   std::vector<std::size_t> nodes = {0};
   for (std::size_t i = 1; i < N; ++i) {
-    if (log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - 1e-12 && i + 1 < N && !flagged[i]) nodes.push_back(i);
+    const bool spaced = log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - kNodeSpacingSlack_s;
+    if (spaced && i + 1 < N && !flagged[i]) nodes.push_back(i);
   }
   const bool translational = o.rotation_from_log;
   std::vector<std::array<double, 13>> x(nodes.size());
@@ -290,7 +312,8 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
                                1.0 / o.sigma_rate_radps};
   for (std::size_t j = 0; translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
-    TranslationalInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2], 1e3};
+    TranslationalInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2],
+                                   kContinuityWeight};
     if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
     const std::size_t samples = interval.end - interval.begin;
@@ -305,7 +328,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   }
   for (std::size_t j = 0; !translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
-    ShootingInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, 1e3};
+    ShootingInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, kContinuityWeight};
     std::copy(inv_sigma, inv_sigma + 4, interval.inv_sigma);
     if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
@@ -328,9 +351,9 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   options.linear_solver_type = o.sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.max_num_iterations = o.max_iterations;
-  options.function_tolerance = 1e-14;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
+  options.function_tolerance = kSolverFunctionTolerance;
+  options.gradient_tolerance = kSolverGradientTolerance;
+  options.parameter_tolerance = kSolverParameterTolerance;
   options.num_threads = o.threads;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
