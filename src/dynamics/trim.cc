@@ -11,6 +11,14 @@ namespace aerobat::dynamics {
 
 namespace {
 
+/// The floor on the seed's lift force at v_z = -1 m/s [N]: keeps the seed's angle defined for a model
+/// without lift.
+constexpr double kMinSeedLift_N = 1e-9;
+/// Ceres's function and gradient tolerances (on a cost in N^2: 1e-20 N^2 is a residual of 1e-10 N, below
+/// kTrimTolerance_N) and its parameter tolerance (rounding of an angle and a thrust near 1).
+constexpr double kSolverCostTolerance = 1e-20;
+constexpr double kSolverParameterTolerance = 1e-15;
+
 RigidBodyState level_state(double speed_mps, double alpha_rad) {
   RigidBodyState s;
   s.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(alpha_rad, Eigen::Vector3d::UnitY()));  // nose up by alpha
@@ -75,7 +83,7 @@ TrimPoint trim_level_flight(const Vehicle& vehicle, double speed_mps, const Trim
   } else {
     // Seed from the lift balance at the wing alone: K V^2 sin(a) = m g cos(a), thrust = m g sin(a).
     const Wrench unit = vehicle.aero().wrench(Eigen::Vector3d(0.0, 0.0, -1.0), Eigen::Vector3d::Zero(), 0.0);
-    const double K = std::max(unit.force_B_N.z(), 1e-9);  // F_z for v_z = -1: (k_h + k_hp) * 1 * 1
+    const double K = std::max(unit.force_B_N.z(), kMinSeedLift_N);  // F_z for v_z = -1: (k_h + k_hp) * 1 * 1
     x[0] = std::atan2(vehicle.weight_N(), K * speed_mps * speed_mps);
     x[1] = vehicle.weight_N() * std::sin(x[0]);
   }
@@ -87,9 +95,9 @@ TrimPoint trim_level_flight(const Vehicle& vehicle, double speed_mps, const Trim
   problem.SetParameterUpperBound(x, 0, math::kHalfPi);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.function_tolerance = 1e-20;
-  options.gradient_tolerance = 1e-20;
-  options.parameter_tolerance = 1e-15;
+  options.function_tolerance = kSolverCostTolerance;
+  options.gradient_tolerance = kSolverCostTolerance;
+  options.parameter_tolerance = kSolverParameterTolerance;
   options.max_num_iterations = 100;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;

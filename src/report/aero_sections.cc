@@ -21,6 +21,11 @@ namespace {
 
 /// Two sweep angles are the same grid point when they differ by less than this [deg].
 constexpr double kSameAngleDeg = 1e-9;
+/// Two listed angles are consecutive grid angles when their difference is the step to within this [deg].
+constexpr double kConsecutiveAngleDeg = 1e-6;
+/// A quotient within this of a whole number is one (90 deg / step, an angle / step): the rounding of
+/// steps such as 0.1 deg.
+constexpr double kWholeCountSlack = 1e-9;
 /// Angle of the linear-law lift-slope solves (docs/lifting-line.md sec. 7) [deg].
 constexpr double kLiftSlopeAngleDeg = 0.01;
 /// Section slope of the linear law [1/rad].
@@ -83,7 +88,7 @@ std::string angle_list(const std::vector<double>& degrees, double step_deg) {
   std::ostringstream os;
   for (std::size_t i = 0; i < degrees.size();) {
     std::size_t j = i;
-    while (j + 1 < degrees.size() && std::abs(degrees[j + 1] - degrees[j] - step_deg) < 1e-6) ++j;
+    while (j + 1 < degrees.size() && std::abs(degrees[j + 1] - degrees[j] - step_deg) < kConsecutiveAngleDeg) ++j;
     os << (i ? ", " : "") << format_number(degrees[i]);
     if (j > i) os << "-" << format_number(degrees[j]);
     i = j + 1;
@@ -114,13 +119,13 @@ void AeroReportOptions::validate() const {
     throw InputError("", 0, "stations", "must be 0 (the planform's) or within [8, 2000]", std::to_string(stations));
   }
   const double count = 90.0 / alpha_step_deg;
-  if (!(alpha_step_deg > 0.0 && alpha_step_deg <= 45.0) || std::abs(count - std::round(count)) > 1e-9) {
+  if (!(alpha_step_deg > 0.0 && alpha_step_deg <= 45.0) || std::abs(count - std::round(count)) > kWholeCountSlack) {
     throw InputError("", 0, "--alpha-step-deg", "must divide 90 deg into at least two steps",
                      format_number(alpha_step_deg));
   }
   for (double a : circulation_angles_deg) {
     const double k = a / alpha_step_deg;
-    if (!(a >= 0.0 && a <= 90.0) || std::abs(k - std::round(k)) > 1e-9) {
+    if (!(a >= 0.0 && a <= 90.0) || std::abs(k - std::round(k)) > kWholeCountSlack) {
       throw InputError("", 0, "--alpha-step-deg",
                        "must put the circulation angle " + format_number(a) + " deg (fig. A-12) on the sweep grid",
                        format_number(alpha_step_deg));

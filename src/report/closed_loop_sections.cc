@@ -26,6 +26,12 @@ namespace fs = std::filesystem;
 
 /// Figures show the logs at this interval at most: enough for curves of seconds, small enough to commit.
 constexpr double kFigureInterval_s = 0.05;
+/// A log row this close before the next figure time [s] is at it: the rounding of the logged times.
+constexpr double kFigureTimeSlack_s = 1e-9;
+/// The floors of the logarithmic figures' values (zero has no logarithm), as their captions say:
+/// position errors at 1e-9 m and angular accelerations at 1e-6 rad/s^2.
+constexpr double kPositionErrorFloor_m = 1e-9;
+constexpr double kAngularAccelerationFloor_radps2 = 1e-6;
 /// Tick labels of logarithmic axes (gnuplot's default prints every decade with seven decimals).
 constexpr const char* kLogFormat = "set format y '%.0e'";
 
@@ -67,7 +73,7 @@ LogSeries read_log(const std::string& path, const std::vector<std::string>& colu
   double next_s = -1e300;
   for (std::size_t r = 0; r < csv.size(); ++r) {
     const double t_s = csv.number(r, t);
-    if (t_s + 1e-9 < next_s && r + 1 != csv.size()) continue;  // the last row is always kept
+    if (t_s + kFigureTimeSlack_s < next_s && r + 1 != csv.size()) continue;  // the last row is always kept
     next_s = t_s + kFigureInterval_s;
     std::vector<double> row;
     for (std::size_t i : index) row.push_back(csv.number(r, i));
@@ -213,7 +219,7 @@ void add_error_histories(const std::vector<simulation::CompareRow>& metrics, con
       if (it == metrics.end()) continue;
       ++id;
       const LogSeries log = read_log(logs + "/" + it->label() + ".csv", {"t_s", "err_m"});
-      for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-9)});
+      for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], kPositionErrorFloor_m)});
       fig.series.push_back(
           run_series(fig.stem + ".csv", "t_s", "err_m", "plant_id", id, plant + (!it->summary.result.completed() ? std::string(" (") + simulation::to_string(it->summary.outcome) + ")" : "")));
       caption += plant + ": " + (!it->summary.result.completed() ? std::string(simulation::to_string(it->summary.outcome)) + " at " + format_number(it->summary.result.stopped_at_s) + " s" : "RMS " + format_number(it->summary.rms_position_error_m) + " m") + ". ";
@@ -318,7 +324,7 @@ void add_hover_angular_acceleration(const std::vector<simulation::CompareRow>& m
   for (const simulation::CompareRow* m : runs) {
     ++id;
     const LogSeries log = read_log(logs + "/" + m->label() + ".csv", {"t_s", "wdot_radps2"});
-    for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], 1e-6)});
+    for (const auto& r : log.rows) data.add_row({id, r[0], std::max(r[1], kAngularAccelerationFloor_radps2)});
     Series s = run_series(fig.stem + ".csv", "t_s", "wdot_radps2", "run_id", id,
                           m->lookup + ", " + m->option + (!m->summary.result.completed() ? std::string(" (") + simulation::to_string(m->summary.outcome) + ")" : std::string()));
     s.style = PlotStyle::kLinesPoints;

@@ -15,6 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The floor of the RMS position errors on the logarithmic figure [m] (zero has no logarithm).
+constexpr double kRmsErrorFloor_m = 1e-6;
+
 const char* const kMasks[] = {"in_wash", "out_of_wash", "both"};
 const char* const kOutcomes[] = {"tracked", "degraded", "lost", "diverged"};
 const char* const kOutcomeStyles[] = {"pt 7 ps 1.6 lc rgb '#2ca02c'", "pt 5 ps 1.4 lc rgb '#ff7f0e'",
@@ -153,7 +156,7 @@ void add_fidelity_sections(const FidelityResults& results, const std::vector<Bal
         pts.push_back({p.rate_factor_in_wash, p.summary.rms_position_error_after_transient_m});
       }
       std::sort(pts.begin(), pts.end());
-      for (const auto& [eps, rms] : pts) data.add_row({static_cast<int>(k), eps, std::max(rms, 1e-6)});
+      for (const auto& [eps, rms] : pts) data.add_row({static_cast<int>(k), eps, std::max(rms, kRmsErrorFloor_m)});
       Series s;
       s.csv_file = fig.stem + ".csv";
       s.x_column = "eps";

@@ -15,6 +15,8 @@ namespace aerobat::simulation {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// The relative slack on the bisection's stop: a bracket as wide as the tolerance to rounding is done.
+constexpr double kBracketSlack = 1e-9;
 
 std::string g6(double v) {
   if (std::isnan(v)) return "";
@@ -145,7 +147,7 @@ std::vector<CriticalRateResult> run_critical_rate(const std::vector<CriticalRate
     } else {
       double lo = spec.coarse_grid[first_bad - 1], hi = spec.coarse_grid[first_bad];
       std::size_t runs = 0;
-      while (hi - lo > spec.tolerance * (1.0 + 1e-9)) {
+      while (hi - lo > spec.tolerance * (1.0 + kBracketSlack)) {
         const double mid = 0.5 * (lo + hi);
         r.points.push_back(run_compare_case(at_factor(series[k], mid), models, 10, nullptr));
         (tracked(r.points.back()) ? lo : hi) = mid;

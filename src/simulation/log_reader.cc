@@ -143,7 +143,7 @@ LogData parse_log(const std::string& text, const std::string& source, const LogR
                        cells[used_cell[0]]);
     }
     const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
-    if (!(std::abs(q.norm() - 1.0) < 1e-3)) {
+    if (!(std::abs(q.norm() - 1.0) < kLogQuaternionNormTolerance)) {
       throw InputError(source, line_number, "qw..qz", "quaternion is not of unit norm", std::to_string(q.norm()));
     }
     for (std::size_t k = 0; k < used.size(); ++k) log.values_[column_index(used[k])].push_back(v[k]);

@@ -389,6 +389,12 @@ ScenarioModels apply_variant(const ScenarioModels& models, const AircraftVariant
 
 namespace {
 
+/// The absolute part of a Lyapunov increase (beside kLyapunovIncreaseRelative): V = 0 staying 0 is none.
+constexpr double kLyapunovFloor = 1e-300;
+/// The floor on a run's wall time in its real-time factor [s]: a run too short for the clock is not
+/// infinitely fast.
+constexpr double kMinWallTime_s = 1e-12;
+
 /// The run's class from how it ended and its errors after the transient (outcome.h).
 Outcome classify(const RunSummary& s) {
   switch (s.result.termination) {
@@ -495,7 +501,7 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
     sum.max_attitude_error_rad = std::max(sum.max_attitude_error_rad, r.control.attitude_error_rad.norm());
     const double wdot = r.w_dot_B_radps2.norm();
     sum.peak_angular_acceleration_radps2 = std::max(sum.peak_angular_acceleration_radps2, wdot);
-    if (r.reference.p_I[1].norm() < 1e-6) {
+    if (r.reference.p_I[1].norm() < kHoverSpeed_mps) {
       sum.peak_angular_acceleration_in_hover_radps2 = std::max(sum.peak_angular_acceleration_in_hover_radps2, wdot);
     }
     sum.peak_angular_rate_radps = std::max(sum.peak_angular_rate_radps, r.state.w_B_radps.norm());
@@ -506,14 +512,17 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
       sum.moment_saturated_s += dt_s;
     }
     if (!r.control.lookup.feasible) sum.infeasible_lookup_s += dt_s;
-    if (r.control.lyapunov > previous_V * (1.0 + 1e-9) + 1e-300) ++sum.lyapunov_increases;
+    if (r.control.lyapunov > previous_V * (1.0 + kLyapunovIncreaseRelative) + kLyapunovFloor) {
+      ++sum.lyapunov_increases;
+    }
     previous_V = r.control.lyapunov;
     sum.infeasible_steps += !r.control.lookup.feasible;
     sum.fallback_steps += r.control.lookup.fallback;
     if (log && (step++ % sc.log_every) == 0) write_row(*log, r, sc.log_measured);
   });
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  sum.real_time_factor = static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, 1e-12);
+  sum.real_time_factor =
+      static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, kMinWallTime_s);
   sum.rms_position_error_m = n ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
   sum.rms_position_error_after_transient_m = n_after ? std::sqrt(sum2_after / static_cast<double>(n_after)) : 0.0;
   // A run that ends before its transient does has no after-transient error: it cannot count as tracked.

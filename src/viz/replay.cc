@@ -23,6 +23,10 @@ namespace aerobat::viz {
 
 namespace {
 
+/// The slack on the stride log rate / frame rate: a log rate that is a whole multiple of the frame rate
+/// to rounding (1 kHz and 100 Hz) thins by that multiple, not one more.
+constexpr double kStrideSlack = 1e-9;
+
 using simulation::LogColumn;
 
 // The columns the replay needs beyond the flight log's (which the log reader reads and checks).
@@ -247,7 +251,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   frames.log_rows = n;
   frames.log_rate_hz = 1.0 / median_dt_s;
   frames.stride = std::max<std::size_t>(
-      {1, static_cast<std::size_t>(std::ceil(frames.log_rate_hz / o.max_frame_rate_hz - 1e-9)),
+      {1, static_cast<std::size_t>(std::ceil(frames.log_rate_hz / o.max_frame_rate_hz - kStrideSlack)),
        (n + o.max_frames - 2) / (o.max_frames - 1)});
   for (std::size_t i = 0; i < n; i += frames.stride) frames.row.push_back(i);
   if (frames.row.back() != n - 1) frames.row.push_back(n - 1);

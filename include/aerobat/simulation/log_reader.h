@@ -27,9 +27,15 @@ inline constexpr LogColumn kThrustPolynomialColumns[] = {LogColumn::thrust_rate_
 inline constexpr LogColumn kAccelerometerColumns[] = {LogColumn::ax_B_mps2, LogColumn::ay_B_mps2,
                                                       LogColumn::az_B_mps2};
 
+/// How far from unit norm a logged quaternion may be (docs/identification.md): loose enough for one
+/// printed to 4 significant digits (aerobat's own logs carry 15, log_schema.h), tight enough to refuse
+/// a row whose components were mangled.
+constexpr double kLogQuaternionNormTolerance = 1e-3;
+
 struct LogReadOptions {
   bool drop_nan_rows = false;      ///< otherwise a NaN anywhere in a used column is an error
-  double max_gap_ratio = 1.5;      ///< a time step longer than this times the median is a gap (error)
+  /// A time step longer than this times the median is a gap (error). > 1 (infinity: no gap check).
+  double max_gap_ratio = 1.5;
   /// Columns a caller needs beyond kFlightLogColumns (e.g. the replay's reference columns), read in the
   /// same pass and checked like them; a missing one is an error saying `extra_columns_reason`.
   std::vector<LogColumn> extra_columns;
@@ -53,7 +59,8 @@ class LogData {
   /// @throws InternalError if the column was not read.
   const std::vector<double>& column(LogColumn column) const;
   double at(LogColumn column, std::size_t row) const { return this->column(column)[row]; }
-  /// Row `row`'s state, its quaternion normalised (the reader checked it is within 1e-3 of unit norm).
+  /// Row `row`'s state, its quaternion normalised (the reader checked it is within
+  /// kLogQuaternionNormTolerance of unit norm).
   dynamics::RigidBodyState state(std::size_t row) const;
 
  private:

@@ -114,6 +114,13 @@ struct AircraftVariant {
 /// @throws InputError for a scale that is not finite and > 0 or a shift or margin that is not finite.
 ScenarioModels apply_variant(const ScenarioModels& models, const AircraftVariant& variant);
 
+/// A reference speed below this is hover, for RunSummary::peak_angular_acceleration_in_hover_radps2 [m/s]:
+/// the references' hover segments have exactly zero speed, to rounding.
+constexpr double kHoverSpeed_mps = 1e-6;
+/// A step's Lyapunov value V above the previous one by more than this fraction (plus 1e-300, so V = 0
+/// staying 0 never counts) is an increase, for RunSummary::lyapunov_increases: above the rounding of V.
+constexpr double kLyapunovIncreaseRelative = 1e-9;
+
 /// Summary of a run.
 struct RunSummary {
   ClosedLoopResult result;
@@ -124,7 +131,7 @@ struct RunSummary {
   double max_attitude_error_rad = 0.0;
   double max_attitude_error_after_transient_rad = 0.0;
   double peak_angular_acceleration_radps2 = 0.0;
-  double peak_angular_acceleration_in_hover_radps2 = 0.0;  ///< where the reference speed is below 1e-6 m/s
+  double peak_angular_acceleration_in_hover_radps2 = 0.0;  ///< where the reference speed is below kHoverSpeed_mps
   double peak_angular_rate_radps = 0.0;
   double peak_moment_Nm = 0.0, peak_thrust_N = 0.0;
   /// Time the controller's command lay beyond the actuator's limits: thrust outside [0, max_thrust_N]
@@ -132,7 +139,7 @@ struct RunSummary {
   /// scenario's max_moment_Nm (only when one is set).
   double thrust_saturated_s = 0.0, moment_saturated_s = 0.0;
   double infeasible_lookup_s = 0.0;  ///< time the look-up rule reported the request infeasible
-  long lyapunov_increases = 0;  ///< steps where V rose by more than 1e-9 relative
+  long lyapunov_increases = 0;  ///< steps where V rose by more than kLyapunovIncreaseRelative
   long infeasible_steps = 0, fallback_steps = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
