@@ -12,6 +12,7 @@
 
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/hex.h"
 #include "shooting.h"
 
@@ -20,6 +21,25 @@ namespace aerobat::identification {
 namespace {
 
 using namespace shooting;  // NOLINT: the model and intervals of shooting.h
+
+/// Huber's reweighting stops when the estimate moves by less than this fraction of its norm (or of 1):
+/// settled to a few thousand units of rounding (docs/identification.md, "Robust loss").
+constexpr double kReweightingSettled = 1e-12;
+/// The floor on |r| in Huber's weight c s / |r|: keeps the weight finite for an equation fitted exactly.
+constexpr double kResidualFloor = 1e-300;
+/// Output error starts with the plate constants at least this [kg/m]: a negative start makes the wake
+/// terms' forces push along the flow and can keep the solver from ever recovering.
+constexpr double kMinStartConstant_kg_m = 1e-3;
+/// The slack on a node's spacing [s]: a time difference of node_interval_s to rounding still makes a node.
+constexpr double kNodeSpacingSlack_s = 1e-12;
+/// The continuity residuals' weight, times the measurement's 1 / sigma (docs/identification.md, section
+/// 4): a defect of 10^-3 sigma costs as much as a one-sigma measurement residual.
+constexpr double kContinuityWeight = 1e3;
+/// Ceres's function and gradient tolerances and its parameter tolerance (docs/identification.md,
+/// "Solver"): near the rounding of the cost and the parameters, so convergence means they stopped moving.
+constexpr double kSolverFunctionTolerance = 1e-14;
+constexpr double kSolverGradientTolerance = 1e-14;
+constexpr double kSolverParameterTolerance = 1e-12;
 
 std::vector<Parameter> named(const Model& m, const double* theta, const Eigen::VectorXd& errors) {
   std::vector<Parameter> out = {{"k_h", "kg/m"}, {"k_hp", "kg/m"}, {"k_v", "kg/m"}, {"k_vp", "kg/m"}};
@@ -110,10 +130,12 @@ std::vector<Parameter> equation_error(const Model& m, const FlightLog& log, std:
     const Eigen::VectorXd r = A * x - b;
     const double s = std::max(robust_sigma(r), noise_floor_N);
     if (!(s > 0.0)) break;
-    for (Eigen::Index k = 0; k < r.size(); ++k) weight[k] = std::min(1.0, kHuberC * s / std::max(std::abs(r[k]), 1e-300));
+    for (Eigen::Index k = 0; k < r.size(); ++k) {
+      weight[k] = std::min(1.0, kHuberC * s / std::max(std::abs(r[k]), kResidualFloor));
+    }
     const Eigen::VectorXd sw = weight.cwiseSqrt();
     const Eigen::VectorXd next = (sw.asDiagonal() * A).colPivHouseholderQr().solve(sw.asDiagonal() * b);
-    const bool settled = (next - x).norm() <= 1e-12 * std::max(1.0, x.norm());
+    const bool settled = (next - x).norm() <= kReweightingSettled * std::max(1.0, x.norm());
     x = next;
     if (settled) break;
   }
@@ -201,7 +223,27 @@ bool theta_covariance(ceres::Problem& problem, const std::vector<std::vector<dou
 
 }  // namespace
 
+const io::NameTable<RobustLoss>& robust_loss_names() {
+  static const io::NameTable<RobustLoss> table = {{"huber", RobustLoss::kHuber}, {"none", RobustLoss::kNone}};
+  return table;
+}
+
+const char* to_string(RobustLoss loss) { return io::name_of(robust_loss_names(), loss).c_str(); }
+
+void IdentifyOptions::validate() const {
+  io::require_finite_positive("node_interval_s", node_interval_s);
+  io::require_finite_positive("huber_scale", huber_scale);
+  io::require_finite_positive("sigma_position_m", sigma_position_m);
+  io::require_finite_positive("sigma_attitude_rad", sigma_attitude_rad);
+  io::require_finite_positive("sigma_velocity_mps", sigma_velocity_mps);
+  io::require_finite_positive("sigma_rate_radps", sigma_rate_radps);
+  io::require_count("max_iterations", max_iterations, 1, kMaxIdentifyIterations);
+  io::require_count("threads", threads, 1, kMaxIdentifyThreads);
+}
+
 IdentificationResult identify(const FlightLog& log, const geometry::Planform& planform, const IdentifyOptions& o) {
+  o.validate();
+  const bool huber = o.loss == RobustLoss::kHuber;
   if (log.planform_fingerprint && *log.planform_fingerprint != planform.fingerprint()) {
     throw InputError(log.source, 1, "planform_fingerprint",
                      std::string("recorded for another planform: the log's is '") + log.aircraft + "' (fingerprint " +
@@ -212,14 +254,12 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
     throw InputError(planform.source_file, 0, planform.mass ? "propeller" : "mass_properties",
                      "identification needs the planform's mass_properties and propeller");
   }
-  if (!(o.node_interval_s > 0.0)) throw InputError("", 0, "--node-interval", "must be > 0", std::to_string(o.node_interval_s));
   Model m{planform.mass->mass_kg, planform.mass->inertia_B_kg_m2, planform.mass->inertia_B_kg_m2.inverse(),
           planform.air_density_kg_m3 * planform.propeller->disc_area_m2(), dynamics::PropellerModel::from_planform(planform),
           o.thrust_gain, o.linear_damping};
   IdentificationResult result;
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> theta;
-  if (o.loss != "huber" && o.loss != "none") throw InputError("", 0, "--loss", "expected huber or none", o.loss);
   // The residuals' scale is never taken below what the stated velocity noise alone gives a central
   // difference: m sigma_v / (sqrt(2) dt) at the median step. On a noise-free log the median absolute
   // residual is the tiny truncation error, and rows near a kink of the reference would count as outliers.
@@ -227,11 +267,11 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t i = 1; i < log.size(); ++i) steps.push_back(log.t_s[i] - log.t_s[i - 1]);
   std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
   const double noise_floor_N = m.mass * o.sigma_velocity_mps / (std::sqrt(2.0) * steps[steps.size() / 2]);
-  result.equation_error = equation_error(m, log, theta, o.loss == "huber", noise_floor_N, result.outlier_rows);
+  result.equation_error = equation_error(m, log, theta, huber, noise_floor_N, result.outlier_rows);
   // Output error starts from the equation-error estimate, with the plate constants floored at a small
   // positive value: a negative start (noisy accelerations, little excitation) makes the wake terms'
   // forces push along the flow and can keep the solver from ever recovering.
-  for (int i = 0; i < 4; ++i) theta[static_cast<std::size_t>(i)] = std::max(theta[static_cast<std::size_t>(i)], 1e-3);
+  for (std::size_t i = 0; i < 4; ++i) theta[i] = std::max(theta[i], kMinStartConstant_kg_m);
   result.parameters = result.equation_error;
   result.solver_report = "linear least squares (equation error)";
   result.converged = true;
@@ -252,7 +292,8 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   for (std::size_t row : result.outlier_rows) flagged[row] = true;
   std::vector<std::size_t> nodes = {0};
   for (std::size_t i = 1; i < N; ++i) {
-    if (log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - 1e-12 && i + 1 < N && !flagged[i]) nodes.push_back(i);
+    const bool spaced = log.t_s[i] - log.t_s[nodes.back()] >= o.node_interval_s - kNodeSpacingSlack_s;
+    if (spaced && i + 1 < N && !flagged[i]) nodes.push_back(i);
   }
   const bool translational = o.rotation_from_log;
   std::vector<std::array<double, 13>> x(nodes.size());
@@ -271,8 +312,9 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
                                1.0 / o.sigma_rate_radps};
   for (std::size_t j = 0; translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
-    TranslationalInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2], 1e3};
-    if (o.loss == "huber") interval.rejected = &flagged;
+    TranslationalInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, inv_sigma[0], inv_sigma[2],
+                                   kContinuityWeight};
+    if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
     const std::size_t samples = interval.end - interval.begin;
     std::vector<double*> blocks = {&x[j][0], &x[j][7], theta.data()};
@@ -280,22 +322,22 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
       blocks.push_back(&x[j + 1][0]);
       blocks.push_back(&x[j + 1][7]);
     }
-    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    ceres::LossFunction* loss = huber ? new ceres::HuberLoss(o.huber_scale) : nullptr;
     intervals.push_back(problem.AddResidualBlock(cost, loss, blocks));
     result.residual_count += static_cast<int>(6 * samples + (last ? 0 : 6));
   }
   for (std::size_t j = 0; !translational && j < nodes.size(); ++j) {
     const bool last = j + 1 == nodes.size();
-    ShootingInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, 1e3};
+    ShootingInterval interval{&m, &log, nodes[j], last ? N : nodes[j + 1], last, {}, kContinuityWeight};
     std::copy(inv_sigma, inv_sigma + 4, interval.inv_sigma);
-    if (o.loss == "huber") interval.rejected = &flagged;
+    if (huber) interval.rejected = &flagged;
     ceres::CostFunction* cost = interval_cost(interval, n);
     const std::size_t samples = interval.end - interval.begin;
     std::vector<double*> blocks = {&x[j][0], &x[j][3], &x[j][7], &x[j][10], theta.data()};
     if (!last) {
       for (int offset : {0, 3, 7, 10}) blocks.push_back(&x[j + 1][static_cast<std::size_t>(offset)]);
     }
-    ceres::LossFunction* loss = o.loss == "huber" ? new ceres::HuberLoss(o.huber_scale) : nullptr;
+    ceres::LossFunction* loss = huber ? new ceres::HuberLoss(o.huber_scale) : nullptr;
     intervals.push_back(problem.AddResidualBlock(cost, loss, blocks));
     problem.SetManifold(&x[j][3], new ceres::QuaternionManifold);
     result.residual_count += static_cast<int>(12 * samples + (last ? 0 : 12));
@@ -309,9 +351,9 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
   options.linear_solver_type = o.sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.max_num_iterations = o.max_iterations;
-  options.function_tolerance = 1e-14;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
+  options.function_tolerance = kSolverFunctionTolerance;
+  options.gradient_tolerance = kSolverGradientTolerance;
+  options.parameter_tolerance = kSolverParameterTolerance;
   options.num_threads = o.threads;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
@@ -338,7 +380,7 @@ IdentificationResult identify(const FlightLog& log, const geometry::Planform& pl
       double half_squares = 0.0;
       problem.EvaluateResidualBlock(id, /*apply_loss_function=*/false, &half_squares, nullptr, nullptr);
       const double squares = 2.0 * half_squares, a = o.huber_scale;
-      weighted_squares += o.loss == "huber" && squares > a * a ? a * std::sqrt(squares) : squares;
+      weighted_squares += huber && squares > a * a ? a * std::sqrt(squares) : squares;
     }
     C *= weighted_squares / dof;
     errors = C.diagonal().cwiseSqrt();

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/csv.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
@@ -52,7 +53,14 @@ dynamics::RigidBodyState LogData::state(std::size_t row) const {
   return s;
 }
 
+void LogReadOptions::validate() const {
+  if (!(max_gap_ratio > 1.0)) {
+    throw InputError("", 0, "max_gap_ratio", "must be > 1 (infinity: no gap check)", io::number_text(max_gap_ratio));
+  }
+}
+
 LogData parse_log(const std::string& text, const std::string& source, const LogReadOptions& options) {
+  options.validate();
   LogData log;
   log.source = source;
   std::istringstream in(io::yaml::normalise_line_ends(text));
@@ -135,7 +143,7 @@ LogData parse_log(const std::string& text, const std::string& source, const LogR
                        cells[used_cell[0]]);
     }
     const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
-    if (!(std::abs(q.norm() - 1.0) < 1e-3)) {
+    if (!(std::abs(q.norm() - 1.0) < kLogQuaternionNormTolerance)) {
       throw InputError(source, line_number, "qw..qz", "quaternion is not of unit norm", std::to_string(q.norm()));
     }
     for (std::size_t k = 0; k < used.size(); ++k) log.values_[column_index(used[k])].push_back(v[k]);

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/data_dir.h"
@@ -20,6 +22,10 @@
 namespace aerobat::viz {
 
 namespace {
+
+/// The slack on the stride log rate / frame rate: a log rate that is a whole multiple of the frame rate
+/// to rounding (1 kHz and 100 Hz) thins by that multiple, not one more.
+constexpr double kStrideSlack = 1e-9;
 
 using simulation::LogColumn;
 
@@ -183,6 +189,12 @@ std::string read_library_file(const std::string& path) {
 
 }  // namespace
 
+void ReplayOptions::validate() const {
+  io::require_finite_positive("max_frame_rate_hz", max_frame_rate_hz);
+  io::require_size("max_frames", max_frames, 2, std::numeric_limits<std::size_t>::max());
+  io::require_size("strip_bins", strip_bins, 10, std::numeric_limits<std::size_t>::max());
+}
+
 std::string viewer_directory(const ReplayOptions& options) {
   if (!options.viewer_dir.empty()) return options.viewer_dir;
   if (const char* env = std::getenv("AEROBAT_VIEWER_DIR"); env && *env) return env;
@@ -195,11 +207,7 @@ std::string viewer_directory(const ReplayOptions& options) {
 
 std::string replay_html(const std::string& log_path, const geometry::Planform& planform, const ReplayOptions& o,
                         ReplayFrames* frames_out) {
-  if (!(o.max_frame_rate_hz > 0.0)) {
-    throw InputError("", 0, "max_frame_rate_hz", "must be > 0", std::to_string(o.max_frame_rate_hz));
-  }
-  if (o.max_frames < 2) throw InputError("", 0, "max_frames", "must be >= 2", std::to_string(o.max_frames));
-  if (o.strip_bins < 10) throw InputError("", 0, "strip_bins", "must be >= 10", std::to_string(o.strip_bins));
+  o.validate();
 
   // The page's files first: a missing three.js is reported before the log is read.
   const std::string dir = viewer_directory(o);
@@ -243,7 +251,7 @@ std::string replay_html(const std::string& log_path, const geometry::Planform& p
   frames.log_rows = n;
   frames.log_rate_hz = 1.0 / median_dt_s;
   frames.stride = std::max<std::size_t>(
-      {1, static_cast<std::size_t>(std::ceil(frames.log_rate_hz / o.max_frame_rate_hz - 1e-9)),
+      {1, static_cast<std::size_t>(std::ceil(frames.log_rate_hz / o.max_frame_rate_hz - kStrideSlack)),
        (n + o.max_frames - 2) / (o.max_frames - 1)});
   for (std::size_t i = 0; i < n; i += frames.stride) frames.row.push_back(i);
   if (frames.row.back() != n - 1) frames.row.push_back(n - 1);

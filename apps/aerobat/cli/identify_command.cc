@@ -30,7 +30,8 @@ CLI::App* add_identify_command(CLI::App& app, IdentifyArgs& a) {
                          "dense QR instead of sparse Cholesky (SuiteSparse) for output error");
   cmd->add_flag("--drop-nan", a.read.drop_nan_rows, "drop rows with NaN instead of failing (the count is reported)");
   cmd->add_option("--node-interval", o.node_interval_s, "multiple-shooting node spacing [s]")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--loss", o.loss, "huber (robust: bounds the pull of a bad row) or none (plain least squares)")->check(CLI::IsMember({"none", "huber"}))->capture_default_str();
+  add_choice(*cmd, "--loss", o.loss, identification::robust_loss_names(),
+             "huber (robust: bounds the pull of a bad row) or none (plain least squares)");
   cmd->add_option("--sigma-position", o.sigma_position_m, "position noise [m]")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--sigma-attitude", o.sigma_attitude_rad, "attitude noise [rad]")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--sigma-velocity", o.sigma_velocity_mps, "body velocity noise [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
@@ -64,7 +65,8 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   }
   if (!r.outlier_rows.empty()) {
     s << "outlier test: " << r.outlier_rows.size() << " rows with an equation-error residual above "
-      << identification::kOutlierSigmas << " robust sigma (" << (o.loss == "huber" ? "left out of the fit" : "kept: --loss none")
+      << identification::kOutlierSigmas << " robust sigma ("
+      << (o.loss == identification::RobustLoss::kHuber ? "left out of the fit" : "kept: --loss none")
       << "): data rows";
     for (std::size_t i = 0; i < std::min<std::size_t>(r.outlier_rows.size(), 10); ++i) {
       std::snprintf(line, sizeof line, " %zu (t = %.6g s)", r.outlier_rows[i] + 1, log.t_s[r.outlier_rows[i]]);
@@ -100,7 +102,8 @@ int run_identify(const IdentifyArgs& a, std::ostream& out, std::ostream& err) {
   const aero::CoefficientsFile file = aero::simple_model_coefficients(
       planform, k,
       std::string("identified from ") + std::filesystem::path(a.log).filename().string() +
-          (o.output_error ? " (output error" : " (equation error") + ", " + o.loss + " loss)",
+          (o.output_error ? " (output error" : " (equation error") + ", " +
+          io::name_of(identification::robust_loss_names(), o.loss) + " loss)",
       "converged: " + r.solver_report);  // an unconverged estimate is not written (below)
   // A negative constant is physically meaningless for the model (a plate that pushes along the flow):
   // report it with the whole summary, and write no coefficients file that a model would then use.

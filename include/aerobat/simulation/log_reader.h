@@ -27,13 +27,21 @@ inline constexpr LogColumn kThrustPolynomialColumns[] = {LogColumn::thrust_rate_
 inline constexpr LogColumn kAccelerometerColumns[] = {LogColumn::ax_B_mps2, LogColumn::ay_B_mps2,
                                                       LogColumn::az_B_mps2};
 
+/// How far from unit norm a logged quaternion may be (docs/identification.md): loose enough for one
+/// printed to 4 significant digits (aerobat's own logs carry 15, log_schema.h), tight enough to refuse
+/// a row whose components were mangled.
+constexpr double kLogQuaternionNormTolerance = 1e-3;
+
 struct LogReadOptions {
   bool drop_nan_rows = false;      ///< otherwise a NaN anywhere in a used column is an error
-  double max_gap_ratio = 1.5;      ///< a time step longer than this times the median is a gap (error)
+  /// A time step longer than this times the median is a gap (error). > 1 (infinity: no gap check).
+  double max_gap_ratio = 1.5;
   /// Columns a caller needs beyond kFlightLogColumns (e.g. the replay's reference columns), read in the
   /// same pass and checked like them; a missing one is an error saying `extra_columns_reason`.
   std::vector<LogColumn> extra_columns;
   std::string extra_columns_reason = "needed by the caller";
+  /// @throws InputError naming max_gap_ratio and its value if it is not > 1.
+  void validate() const;
 };
 
 /// A log read back, column by column over the kept rows.
@@ -51,7 +59,8 @@ class LogData {
   /// @throws InternalError if the column was not read.
   const std::vector<double>& column(LogColumn column) const;
   double at(LogColumn column, std::size_t row) const { return this->column(column)[row]; }
-  /// Row `row`'s state, its quaternion normalised (the reader checked it is within 1e-3 of unit norm).
+  /// Row `row`'s state, its quaternion normalised (the reader checked it is within
+  /// kLogQuaternionNormTolerance of unit norm).
   dynamics::RigidBodyState state(std::size_t row) const;
 
  private:
@@ -60,9 +69,9 @@ class LogData {
   std::array<bool, kLogColumnCount> read_{};
 };
 
-/// @throws InputError naming the file, line, column and value: missing file or columns, unparsable or
-///         non-finite numbers (unless dropped), non-increasing time, gaps, fewer than 10 rows, a
-///         quaternion far from unit norm.
+/// @throws InputError if the options are out of range (LogReadOptions::validate), or naming the file,
+///         line, column and value: missing file or columns, unparsable or non-finite numbers (unless
+///         dropped), non-increasing time, gaps, fewer than 10 rows, a quaternion far from unit norm.
 LogData parse_log(const std::string& text, const std::string& source, const LogReadOptions& options = {});
 LogData load_log(const std::string& path, const LogReadOptions& options = {});
 
