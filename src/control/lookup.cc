@@ -14,6 +14,25 @@ namespace aerobat::control {
 
 namespace {
 
+// The look-up rules' tolerances (docs/control.md). Each is relative to the scale in its comment.
+/// The pitch and roll brackets stop this fraction short of +-pi/2, where tan and the force balance's
+/// Jacobian diverge.
+constexpr double kBracketInset = 1e-9;
+/// A bracketed Newton step shorter than this [rad] has converged (a few ulps of an angle of order 1).
+constexpr double kAngleStepConverged_rad = 1e-15;
+/// A scalar force-balance residual below this times (1 + |F|) [N] has converged ...
+constexpr double kResidualConverged = 1e-13;
+/// ... and one below this times (1 + |F|) is accepted as a solution at the end.
+constexpr double kResidualAccepted = 1e-10;
+/// The velocity frame of the coordinated rule needs |u x F| / |u| above this times (1 + |F|) [N].
+constexpr double kMinCrossForce = 1e-9;
+/// A body y axis shorter than this after projection is degenerate (it lay along x).
+constexpr double kDegenerateAxis = 1e-9;
+/// The beta-coordinated rule's first guess of alpha stays inside (phi 1e-6, phi (1 - 1e-12)).
+constexpr double kAlphaGuessLowFraction = 1e-6, kAlphaGuessHighInset = 1e-12;
+/// The Newton solve's thrust may be this far below zero [N] (rounding) and still count as a solution.
+constexpr double kThrustSlack_N = 1e-9;
+
 using J1 = ceres::Jet<double, 1>;
 using J2 = math::Taylor2;  // second-order Taylor arithmetic in time
 
@@ -156,7 +175,7 @@ S identity_frame_at(const Vec3<S>& f, const Vec3<S>& u, const S& alpha, const Fo
 /// beta is the heading of the body y axis (thesis ch. 6), so the 3-1-2 sequence's yaw is beta - 90 deg.
 template <typename S>
 S yaw_of(const S& beta) {
-  return beta - S(1.57079632679489661923);
+  return beta - S(math::kHalfPi);
 }
 
 /// R_z(yaw) R_x(phi) R_y(theta) (3-1-2) from the sines and cosines, with the two matrix products written
@@ -220,7 +239,7 @@ PitchSolve solve_pitch(double phi, double theta_guess, const Eigen::Vector3d& b,
   // Non-negative thrust needs x_b within 90 deg of b1's direction theta0 in the x-z plane; there
   // h(lo) = F + |b| > 0 > F - |b| = h(hi) whenever the plate force is smaller than |b|: a bracket.
   const double theta0 = std::atan2(-b1.z(), b1.x());
-  double lo = theta0 - 1.5707963267948966 * (1 - 1e-9), hi = theta0 + 1.5707963267948966 * (1 - 1e-9);
+  double lo = theta0 - math::kHalfPi * (1 - kBracketInset), hi = theta0 + math::kHalfPi * (1 - kBracketInset);
   double theta = (theta_guess > lo && theta_guess < hi) ? theta_guess : theta0;
   const bool bracketed = h(J1(lo), nullptr).a > 0.0 && h(J1(hi), nullptr).a < 0.0;
   PitchSolve out;
@@ -230,7 +249,7 @@ PitchSolve solve_pitch(double phi, double theta_guess, const Eigen::Vector3d& b,
     double next = std::abs(r.v[0]) > 0.0 ? theta - r.a / r.v[0] : 0.5 * (lo + hi);
     if (bracketed && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (!bracketed) next = theta + std::clamp(next - theta, -0.3, 0.3);
-    if (std::abs(next - theta) < 1e-15) {
+    if (std::abs(next - theta) < kAngleStepConverged_rad) {
       theta = next;
       break;
     }
@@ -240,7 +259,7 @@ PitchSolve solve_pitch(double phi, double theta_guess, const Eigen::Vector3d& b,
   const J1 r = h(J1(theta), &T);
   out.theta = theta;
   out.T = T.a;
-  out.ok = std::isfinite(theta) && std::abs(r.a) < 1e-10 * (1.0 + b.norm());
+  out.ok = std::isfinite(theta) && std::abs(r.a) < kResidualAccepted * (1.0 + b.norm());
   const Eigen::Vector3d w = rot_y(theta).transpose() * v1;
   out.residual_y = m.force<double>(w, out.T).y() - b1.y();
   return out;
@@ -263,7 +282,7 @@ LookupResult CoordinatedLookup::identity_frame_lookup(const LookupRequest& req, 
   // Non-negative thrust needs x_b within 90 deg of f's direction alpha0 in the north-down plane; there the
   // residual runs from +|f_xz| to -|f_xz| when the plate force is smaller: a bracket (as in solve_pitch).
   const double alpha0 = std::atan2(-f.z(), f.x());
-  const double half = 1.5707963267948966 * (1 - 1e-9);
+  const double half = math::kHalfPi * (1 - kBracketInset);
   double lo = alpha0 - half, hi = alpha0 + half;
   const Vec3<J1> f1 = f.cast<J1>(), u1 = u.cast<J1>();
   auto g = [&](double a) { return identity_frame_at<J1>(f1, u1, J1(a, 0), m, nullptr, nullptr); };
@@ -274,7 +293,7 @@ LookupResult CoordinatedLookup::identity_frame_lookup(const LookupRequest& req, 
   for (int it = 0; it < 100; ++it) {
     const J1 r = g(alpha);
     slope = r.v[0];
-    if (std::abs(r.a) < 1e-13 * (1.0 + f.norm())) {
+    if (std::abs(r.a) < kResidualConverged * (1.0 + f.norm())) {
       out.converged = true;
       break;
     }
@@ -282,7 +301,7 @@ LookupResult CoordinatedLookup::identity_frame_lookup(const LookupRequest& req, 
     double next = std::abs(slope) > 0.0 ? alpha - r.a / slope : 0.5 * (lo + hi);
     if (bracketed && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (!bracketed) next = alpha + std::clamp(next - alpha, -0.3, 0.3);
-    if (std::abs(next - alpha) < 1e-15) {
+    if (std::abs(next - alpha) < kAngleStepConverged_rad) {
       alpha = next;
       out.converged = true;
       break;
@@ -313,13 +332,13 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
   const Eigen::Vector3d f = req.force_I_N.value, u = req.velocity_I_mps.value;
   const double V = u.norm();
   const double c = V > 0.0 ? (u / V).cross(f).norm() : 0.0;
-  if (!(V > kMinSpeed_mps) || !(c > 1e-9 * (1.0 + f.norm()))) {
+  if (!(V > kMinSpeed_mps) || !(c > kMinCrossForce * (1.0 + f.norm()))) {
     // Velocity frame undefined: thrust along f, body y as close to the current one as possible. Flagged;
     // its derivatives are not available (reported as zero).
     out.fallback = true;
     const Eigen::Vector3d x = f.norm() > 0 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d(req.R_IB_current.col(0));
     Eigen::Vector3d y = req.R_IB_current.col(1) - x * x.dot(req.R_IB_current.col(1));
-    if (y.norm() < 1e-9) y = x.unitOrthogonal();
+    if (y.norm() < kDegenerateAxis) y = x.unitOrthogonal();
     y.normalize();
     out.R_d << x, y, x.cross(y);
     out.T_d = f.norm();
@@ -327,7 +346,7 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
   }
   // phi: angle between f and the velocity; the root alpha lies in (0, phi) (docs/control.md).
   const double phi = std::atan2(c, (u / V).dot(f));
-  double lo = 0.0, hi = phi, alpha = std::clamp(alpha_guess_, 1e-6 * phi, phi * (1 - 1e-12));
+  double lo = 0.0, hi = phi, alpha = std::clamp(alpha_guess_, kAlphaGuessLowFraction * phi, phi * (1 - kAlphaGuessHighInset));
   out.converged = false;
   const VelocityFrame<J1> frame = velocity_frame<J1>(f.cast<J1>(), u.cast<J1>());
   const Vec3<J1> f1 = f.cast<J1>();
@@ -335,7 +354,7 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
   bool have_slope = false;  // the slope at the final alpha, when the last evaluation was there
   for (int it = 0; it < 100; ++it) {
     const J1 g = coordinated_at<J1>(frame, f1, J1(alpha, 0), m, nullptr, nullptr);
-    if (std::abs(g.a) < 1e-13 * (1.0 + f.norm())) {
+    if (std::abs(g.a) < kResidualConverged * (1.0 + f.norm())) {
       out.converged = true;
       slope = g.v[0];
       have_slope = true;
@@ -344,7 +363,7 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
     (g.a > 0 ? lo : hi) = alpha;  // g(0) > 0 > g(phi)
     double next = alpha - g.a / g.v[0];
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - alpha) < 1e-15) {
+    if (std::abs(next - alpha) < kAngleStepConverged_rad) {
       alpha = next;
       out.converged = true;
       break;
@@ -465,7 +484,7 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
   bool have_jacobian_at_z = false;
   for (int it = 0; newton_ok && it < 6; ++it) {
     const Eigen::Vector3d r = residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian, &sin_cos_at_z);
-    if (r.norm() < 1e-13 * scale) {
+    if (r.norm() < kResidualConverged * scale) {
       have_jacobian_at_z = true;  // converged: below 1e-13 (1 + |f|) it also passes the 1e-12 acceptance
       break;
     }
@@ -474,7 +493,7 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
     z += step;
     if (it == 5) newton_ok = false;
   }
-  if (newton_ok) newton_ok = z[2] > -1e-9;
+  if (newton_ok) newton_ok = z[2] > -kThrustSlack_N;
   out.converged = newton_ok || line_search(req, m, &z);
   if (!newton_ok) have_jacobian_at_z = false;  // the line search moved z
   phi_guess_ = z[0];

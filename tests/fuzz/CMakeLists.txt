@@ -1,8 +1,11 @@
 # libFuzzer targets, one per parser (docs/testing.md). Built only with -DAEROBAT_FUZZ=ON and clang.
-# They link their own copy of the library without the report, the viewer and the CLI's commands
-# (the parsers need none of them), instrumented by the aerobat_warnings flags for fuzzing.
+# They link their own copy of the library without the report, the viewer, the identification's solver
+# and the CLI's commands (the parsers need none of them; the flight-log reader is
+# identification/flight_log.cc, and identify.cc alone takes minutes to compile instrumented), built
+# with the aerobat_warnings flags for fuzzing.
 set(AEROBAT_FUZZ_SOURCES ${AEROBAT_SOURCES})
 list(FILTER AEROBAT_FUZZ_SOURCES EXCLUDE REGEX ".*/src/(report|viz)/.*")
+list(FILTER AEROBAT_FUZZ_SOURCES EXCLUDE REGEX ".*/src/identification/identify\\.cc$")
 
 add_library(aerobat_fuzz_parsers STATIC ${AEROBAT_FUZZ_SOURCES})
 target_include_directories(aerobat_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/include)

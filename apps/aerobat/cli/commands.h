@@ -35,30 +35,32 @@ constexpr unsigned kMaxThreads = 1024;
 /// @throws InputError naming the option and the text
 void check_numbers_strictly(const CLI::App& command);
 
-/// An option whose value is one name of an enum's table (io/names.h), bound to the library's own field:
-/// the choices, the check and the default shown in --help all come from the table.
+/// An option whose value is one name of an enum's table (io/names.h), bound to the library's own field
+/// (an E, or a std::optional<E> that stays unset unless given and the library then takes its own
+/// default): the choices and the check come from the table.
+template <typename E, typename Field>
+CLI::Option* add_name_option(CLI::App& cmd, const std::string& name, Field& field, const io::NameTable<E>& table,
+                             const std::string& help) {
+  const std::string option = name.substr(name.rfind(',') + 1);
+  return cmd
+      .add_option_function<std::string>(
+          name, [&field, &table, option](const std::string& text) { field = io::parse_name(table, text, option, "name"); },
+          help)
+      ->check(CLI::IsMember(io::names_of(table)));
+}
+
+/// add_name_option on a field that always has a value: --help shows it as the default.
 template <typename E>
 CLI::Option* add_choice(CLI::App& cmd, const std::string& name, E& value, const io::NameTable<E>& table,
                         const std::string& help) {
-  const std::string option = name.substr(name.rfind(',') + 1);
-  return cmd
-      .add_option_function<std::string>(
-          name, [&value, &table, option](const std::string& text) { value = io::parse_name(table, text, option, "name"); },
-          help)
-      ->check(CLI::IsMember(io::names_of(table)))
-      ->default_str(io::name_of(table, value));
+  return add_name_option(cmd, name, value, table, help)->default_str(io::name_of(table, value));
 }
 
-/// The same for a field that is unset unless given (the library then takes its own default).
+/// add_name_option on a field that is unset unless given.
 template <typename E>
 CLI::Option* add_choice(CLI::App& cmd, const std::string& name, std::optional<E>& value, const io::NameTable<E>& table,
                         const std::string& help) {
-  const std::string option = name.substr(name.rfind(',') + 1);
-  return cmd
-      .add_option_function<std::string>(
-          name, [&value, &table, option](const std::string& text) { value = io::parse_name(table, text, option, "name"); },
-          help)
-      ->check(CLI::IsMember(io::names_of(table)));
+  return add_name_option(cmd, name, value, table, help);
 }
 
 /// A comma-separated list of an enum's names, bound to the library's list of values (the default shown

@@ -29,6 +29,16 @@ Vec3<S> vee(const Mat3<S>& m) {
 /// in 1 - cos(theta) would cost digits.
 constexpr double kRodriguesSeriesBelowTheta2 = 1e-8;
 
+/// log_so3 takes asin(s) / s from its series below this sin^2(theta) near theta = 0 (the series'
+/// truncation, 5 s^6 / 112, stays below 1e-19 relative there) ...
+constexpr double kLogSeriesBelowSin2 = 1e-6;
+/// ... and the axis from the symmetric part below this sin^2(theta) near theta = pi, where vee(R) has
+/// lost the axis to cancellation.
+constexpr double kLogNearPiBelowSin2 = 1e-12;
+/// inverse_right_jacobian takes its coefficient from the series below this theta^2 [rad^2] (truncation
+/// below theta^4 / 30240 ~ 3e-17).
+constexpr double kInverseJacobianSeriesBelowTheta2 = 1e-6;
+
 /// The coefficients of exp(hat(w)) = I + a hat(w) + b hat(w)^2 at theta^2 = |w|^2:
 /// a = sin(theta) / theta, b = (1 - cos(theta)) / theta^2.
 template <typename S>
@@ -67,10 +77,10 @@ Vec3<S> log_so3(const Mat3<S>& R) {
   const Vec3<S> v = vee(R);  // sin(theta) * axis
   const S s2 = v.squaredNorm();
   const S c = (R.trace() - S(1)) * S(0.5);
-  if (value_of(s2) < 1e-6 && value_of(c) > 0.0) {
+  if (value_of(s2) < kLogSeriesBelowSin2 && value_of(c) > 0.0) {
     return v * (S(1) + s2 / S(6) + S(3) * s2 * s2 / S(40));  // asin(s) / s
   }
-  if (value_of(s2) < 1e-12 && value_of(c) < 0.0) {
+  if (value_of(s2) < kLogNearPiBelowSin2 && value_of(c) < 0.0) {
     // (R + R^T) / 2 - cos(theta) I = (1 - cos(theta)) n n^T: n from its column with the largest diagonal
     // entry (1 - cos(theta) is near 2 here), with the sign of vee(R).
     const Mat3<S> B = (R + R.transpose()) * S(0.5) - c * Mat3<S>::Identity();
@@ -95,7 +105,7 @@ Mat3<S> inverse_right_jacobian(const Vec3<S>& psi) {
   using std::sqrt;
   const S theta2 = psi.squaredNorm();
   S k;
-  if (value_of(theta2) < 1e-6) {
+  if (value_of(theta2) < kInverseJacobianSeriesBelowTheta2) {
     k = S(1) / S(12) + theta2 / S(720);
   } else {
     const S theta = sqrt(theta2);
