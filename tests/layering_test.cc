@@ -114,6 +114,27 @@ TEST(Layering, NoFileIncludesAHeaderOfALaterOrUndeclaredStage) {
   }
 }
 
+TEST(Layering, TheLibraryIncludesNoHeaderOfTheCommandLineProgram) {
+  // apps/aerobat/ is not on the library's include path, so such an include fails to compile; this says
+  // where, should a future include path let one through.
+  static const std::regex program_include(R"re(^\s*#\s*include\s+"cli/)re");
+  const fs::path root(AEROBAT_SOURCE_DIR);
+  int files = 0;
+  for (const char* dir : {"src", "include/aerobat"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      if (!entry.is_regular_file()) continue;
+      ++files;
+      std::ifstream in(entry.path());
+      int n = 0;
+      for (std::string text; std::getline(in, text);) {
+        ++n;
+        EXPECT_FALSE(std::regex_search(text, program_include)) << entry.path().string() << ":" << n << ": " << text;
+      }
+    }
+  }
+  EXPECT_GT(files, 100) << "the scan found too few files to be reading the tree";
+}
+
 TEST(Layering, TheMathLeafIncludesNothingOfTheLibrary) {
   const fs::path root(AEROBAT_SOURCE_DIR);
   for (const auto& [stage, include] : includes_under(root, "include/aerobat/math")) {

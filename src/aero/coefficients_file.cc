@@ -358,7 +358,9 @@ CoefficientsFile parse_coefficients_file(const std::string& text, const std::str
 }
 
 AerodynamicConstants parse_coefficients(const std::string& text, const std::string& source) {
-  return parse_coefficients_file(text, source).constants();
+  AerodynamicConstants constants = parse_coefficients_file(text, source).constants();
+  constants.source = source;
+  return constants;
 }
 
 AerodynamicConstants load_coefficients(const std::string& path) {

@@ -412,12 +412,9 @@ const io::NameTable<SolverKind>& solver_names() {
 const char* to_string(SolverKind kind) { return io::name_of(solver_names(), kind).c_str(); }
 
 void SweepChoices::validate() const {
-  if (stations != 0 && !(stations >= kMinSweepStations && stations <= kMaxSweepStations)) {
-    throw InputError("", 0, "stations", "must be 0 (the planform's) or in [8, 2000]", std::to_string(stations));
-  }
-  if (fourier_terms != 0 && !(fourier_terms >= 1 && fourier_terms <= kMaxSweepStations)) {
-    throw InputError("", 0, "fourier_terms", "must be 0 (the planform's) or in [1, 2000]", std::to_string(fourier_terms));
-  }
+  // 0 is "the planform's"; any other value within the range.
+  if (stations != 0) io::require_count("stations", stations, kMinSweepStations, kMaxSweepStations);
+  if (fourier_terms != 0) io::require_count("fourier_terms", fourier_terms, 1, kMaxSweepStations);
   if (solver == SolverKind::kThesis && lifting_line && *lifting_line != geometry::LiftingLineKind::kMerged) {
     throw InputError("", 0, "lifting_line", "the thesis solver (algorithm A.1) has only the merged lifting line",
                      geometry::to_string(*lifting_line));
@@ -433,7 +430,7 @@ PlanformSweepRequest make_sweep_request(const geometry::Planform& planform, cons
   request.section_law = choices.section_law.value_or(settings.section_law);
   request.lifting_line = choices.lifting_line.value_or(settings.lifting_line);
   if (request.solver == SolverKind::kThesis && request.lifting_line != geometry::LiftingLineKind::kMerged) {
-    throw InputError(planform.source_file, 0, "lifting_line",
+    throw InputError(planform.source_file, 0, "solver.lifting_line",
                      "the thesis solver (algorithm A.1) has only the merged lifting line (the planform's setting)",
                      geometry::to_string(request.lifting_line));
   }

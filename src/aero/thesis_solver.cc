@@ -39,7 +39,8 @@ SpanStations uniform_stations(const geometry::Plate& plate, int n) {
 }  // namespace
 
 void ThesisOptions::validate() const {
-  io::require_count("stations", stations, geometry::kMinSolverStations, geometry::kMaxSolverStations);
+  // The largest even count made odd (the constructor below; make_sweep_request does the same) is allowed.
+  io::require_count("stations", stations, geometry::kMinSolverStations, geometry::kMaxSolverStations + 1);
   io::require_count("fourier_terms", fourier_terms, 1, stations);
   io::require_within("relaxation", relaxation, 0.0, true, 1.0, false);
   io::require_within("residual_tolerance", residual_tolerance, 0.0, true, 1.0, true);

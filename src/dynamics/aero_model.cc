@@ -31,7 +31,7 @@ FiniteSectionModel::FiniteSectionModel(const aero::AerodynamicConstants& constan
     : options_(options) {
   options_.validate();
   if (constants.strips.empty()) {
-    throw InputError("", 0, "plates",
+    throw InputError(constants.source, 0, "plates",
                      "the coefficients of '" + constants.aircraft +
                          "' hold the simple model alone (identified from a flight log): the finite-section model needs "
                          "the strips of a lifting-line fit ('aerobat fit', or no coefficients file to fit in memory)");

@@ -64,7 +64,9 @@ TEST(ThesisOptions, TheDefaultsValidateAndEachRuleNamesItsField) {
   o.stations = geometry::kMinSolverStations - 1;
   EXPECT_TRUE(rejects(o, "stations", "7"));
   o.stations = geometry::kMaxSolverStations + 1;
-  EXPECT_TRUE(rejects(o, "stations", "2001"));
+  EXPECT_TRUE(accepts(o)) << "the largest even count made odd (Simpson's rule) is the thesis solver's own";
+  o.stations = geometry::kMaxSolverStations + 2;
+  EXPECT_TRUE(rejects(o, "stations", "2002"));
   o = {};
   o.fourier_terms = 0;
   EXPECT_TRUE(rejects(o, "fourier_terms", "0"));

@@ -2,9 +2,12 @@
 // the CLI's sweep and fit options and the Python module's arguments meet the planform's settings.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
+#include "aerobat/aero/section_law.h"
 #include "aerobat/aero/sweep.h"
+#include "aerobat/aero/thesis_solver.h"
 #include "aerobat/error.h"
 #include "aerobat/geometry/planform.h"
 #include "test_support.h"
@@ -58,6 +61,20 @@ TEST(SweepRequest, TheThesisSolverGetsAnOddStationCountAndAtMostThatManyFourierT
   }
 }
 
+TEST(SweepRequest, TheThesisSolverTakesTheLargestStationCountMadeOdd) {
+  SweepChoices c;
+  c.solver = SolverKind::kThesis;
+  c.stations = kMaxSweepStations;
+  const PlanformSweepRequest r = make_sweep_request(nexus(), c, {0.0});
+  EXPECT_EQ(r.stations, kMaxSweepStations + 1);
+  ThesisOptions o;
+  o.stations = r.stations;
+  o.fourier_terms = r.fourier_terms;
+  EXPECT_NO_THROW(o.validate());
+  const std::unique_ptr<SectionLaw> law = make_section_law(r.section_law);
+  EXPECT_NO_THROW(ThesisLiftingLine(nexus().horizontal, *law, o));
+}
+
 TEST(SweepRequest, RefusesTheThesisSolverOnTheMultiSurfaceLiftingLineWhetherChosenOrThePlanforms) {
   SweepChoices c;
   c.solver = SolverKind::kThesis;
@@ -70,7 +87,7 @@ TEST(SweepRequest, RefusesTheThesisSolverOnTheMultiSurfaceLiftingLineWhetherChos
     (void)make_sweep_request(planform, c, {0.0});
     FAIL() << "the thesis solver accepted the planform's multi-surface lifting line";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "lifting_line");
+    EXPECT_EQ(e.field(), "solver.lifting_line");  // the planform's setting, not a choice
     EXPECT_EQ(e.value(), "multi_surface");
   }
 }

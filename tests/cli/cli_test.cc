@@ -238,5 +238,28 @@ TEST_F(CliTest, ALibraryFieldsErrorNamesTheOptionThatSetsIt) {
       << terms.err;
 }
 
+TEST_F(CliTest, AFilesFieldIsNotRenamedToTheOptionOfTheSameName) {
+  // The scenario's `plant:` is a field of the file, not --plant: the message names the file's field.
+  std::ifstream in(source_path("data/scenarios/four_point_hover_beta.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scenario = text.str();
+  const std::size_t at = scenario.find("\nplant: ");
+  ASSERT_NE(at, std::string::npos);
+  scenario.replace(at, scenario.find('\n', at + 1) - at, "\nplant: finite_sections");
+  std::ofstream(path("s.yaml")) << scenario;
+  const Result r = run_cli({"simulate", path("s.yaml"), "--no-log"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(": plant: unknown plant"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("--plant"), std::string::npos) << r.err;
+}
+
+TEST(CommandOptions, ABadValueIsCheckedWhenTheCommandRunsSoHelpAndUsageErrorsComeFirst) {
+  std::ostringstream out, err;
+  EXPECT_EQ(run({"compare", "--max-moment-Nm", "0", "--help"}, out, err), 0) << err.str();
+  std::ostringstream out2, err2;
+  EXPECT_EQ(run({"compare", "--max-moment-Nm", "0"}, out2, err2), 2) << "missing scenarios and -o: a usage error";
+}
+
 }  // namespace
 }  // namespace aerobat::cli

@@ -24,9 +24,11 @@ std::unique_ptr<Command> command(CLI::App* (*add)(CLI::App&, Args&), int (*run)(
 
 /// The command-line option that sets a library field: the library names a field of its options struct
 /// ("fourier_terms") and the command line spells it as a long option ("--fourier-terms"). Returns the
-/// field unchanged when the command has no option of that spelling that takes a value.
-std::string option_of_field(const CLI::App& command, const std::string& field) {
-  if (field.empty() || field[0] == '-') return field;
+/// field unchanged when the error came from a file (a scenario's `plant:` is not --plant), or when
+/// the command has no option of that spelling that takes a value.
+std::string option_of_field(const CLI::App& command, const InputError& e) {
+  const std::string& field = e.field();
+  if (!e.file().empty() || field.empty() || field[0] == '-') return field;
   std::string option = "--" + field;
   std::replace(option.begin(), option.end(), '_', '-');
   for (const CLI::Option* o : command.get_options()) {
@@ -104,7 +106,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       check_numbers_strictly(*sub);
       return c->run(out, err);
     } catch (const InputError& e) {
-      const std::string option = option_of_field(*sub, e.field());
+      const std::string option = option_of_field(*sub, e);
       if (option == e.field()) {
         err << "aerobat: error: " << e.what() << "\n";
       } else {

@@ -8,7 +8,6 @@
 #include <memory>
 #include <mutex>
 #include <ostream>
-#include <sstream>
 
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
@@ -109,16 +108,8 @@ CLI::App* add_compare_command(CLI::App& app, CompareArgs& a) {
   add_choices(*cmd, "--moment", a.moments, dynamics::moment_premise_names(),
               "moment premises, comma-separated: net (the thesis's: the surfaces cancel the airframe's moment), "
               "airframe_unmodelled (default: each scenario's own)");
-  cmd->add_option_function<double>(
-         "--max-moment-Nm",
-         [&a](double limit) {
-           if (!(std::isfinite(limit) && limit > 0.0)) {
-             throw InputError("", 0, "--max-moment-Nm", "must be a finite moment > 0 N m", std::to_string(limit));
-           }
-           a.settings.max_moment_B_Nm = Eigen::Vector3d::Constant(limit);
-         },
-         "saturation: limit of each body-moment component [N m]")
-      ->default_str((std::ostringstream() << a.settings.max_moment_B_Nm.x()).str());
+  cmd->add_option("--max-moment-Nm", a.max_moment_Nm, "saturation: limit of each body-moment component [N m]")
+      ->capture_default_str();
   simulation::VariantGrid& grid = a.grid;
   cmd->add_option("--inertia-scale", grid.inertia_scale, "aircraft variants: inertia tensor multipliers, comma-separated")
       ->delimiter(',');
@@ -156,10 +147,15 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<std::string> inputs = a.scenarios;
   if (!a.planform.empty()) inputs.push_back(a.planform);
   io::check_output_directory(a.output, "--output", inputs);
-  check_noise(a.settings.noise);
+  simulation::CompareSettings settings = a.settings;
+  if (!(std::isfinite(a.max_moment_Nm) && a.max_moment_Nm > 0.0)) {
+    throw InputError("", 0, "--max-moment-Nm", "must be a finite moment > 0 N m", std::to_string(a.max_moment_Nm));
+  }
+  settings.max_moment_B_Nm = Eigen::Vector3d::Constant(a.max_moment_Nm);
+  check_noise(settings.noise);
   std::vector<simulation::Scenario> scenarios = load_scenarios(a.scenarios, a.planform, a.duration_s);
   const std::vector<simulation::CompareCase> all_cases = simulation::expand_variants(
-      simulation::expand_comparison(scenarios, a.lookups, a.plants, a.moments, a.options, a.settings), a.grid);
+      simulation::expand_comparison(scenarios, a.lookups, a.plants, a.moments, a.options, settings), a.grid);
   const simulation::Shard shard = simulation::parse_shard(a.shard, "--shard");
   std::vector<std::string> labels;
   for (const auto& c : all_cases) labels.push_back(c.label() + "|" + c.scenario.planform_path);

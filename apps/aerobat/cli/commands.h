@@ -1,4 +1,4 @@
-// Subcommands of the aerobat CLI (private to src/cli).
+// Subcommands of the aerobat CLI (private to apps/aerobat/cli).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -185,7 +185,10 @@ struct CompareArgs {
   std::vector<simulation::CompareOption> options = all_values(simulation::compare_option_names());
   std::vector<dynamics::MomentPremise> moments;  ///< empty: each scenario's own premise
   simulation::VariantGrid grid;                  ///< empty lists: each scenario's own value
-  simulation::CompareSettings settings;          ///< --max-moment-Nm, --noise-*
+  simulation::CompareSettings settings;          ///< --noise-*; its moment limits from max_moment_Nm
+  /// --max-moment-Nm: one limit for the three axes, checked when the command runs (a check while the
+  /// options are parsed would run before --help and the usage checks).
+  double max_moment_Nm = simulation::CompareSettings{}.max_moment_B_Nm.x();
   std::string planform;  ///< replaces every scenario's planform when not empty
   std::string shard = "1/1";
   double duration_s = std::nan("");  ///< NaN (not given): each scenario's own

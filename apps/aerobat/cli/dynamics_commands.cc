@@ -108,7 +108,9 @@ int run_trim(const TrimArgs& a, std::ostream& out, std::ostream& err) {
          "moment_y_required_Nm,moment_z_required_Nm,iterations,note\n";
   std::ostringstream summary;
   summary << m.planform.name << ": trims with coefficients " << m.source << ", " << to_string(m.options.wake)
-         << " wake, " << to_string(m.finite_section.slipstream) << " slipstream, weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
+         << " wake, "
+         << (m.constants.strips.empty() ? "" : std::string(to_string(m.finite_section.slipstream)) + " slipstream, ")
+         << "weight " << number(m.planform.mass ? m.planform.mass->mass_kg * dynamics::kStandardGravity_mps2 : 0.0) << " N\n";
   if (const std::string study = dynamics::study_label(m.planform); !study.empty()) summary << "  ** " << study << " **\n";
   if (m.constants.strips.empty()) {
     summary << "  finite_section: left out: the coefficients hold the simple model alone (no strips)\n";

@@ -25,6 +25,7 @@ struct AerodynamicConstants {
   double air_density_kg_m3 = 0.0;
   SimpleModelConstants simple;
   std::vector<Strip> strips;  ///< both plates' strips, for the finite-section model (eq. 2.15)
+  std::string source;         ///< the coefficients file they were read from ("" when fitted in memory)
 };
 
 /// The simple model's constants of the fitted plates: k_h, k_hp from the horizontal plate's K outside and

@@ -94,9 +94,10 @@ struct SweepChoices {
   void validate() const;
 };
 
-/// The range of stations a sweep may ask for: below 8 the resolution check's n/2 has too few stations
-/// to say anything; above 2000 the dense solve takes minutes per angle (docs/performance.md).
-constexpr int kMinSweepStations = 8, kMaxSweepStations = 2000;
+/// The range of stations a sweep may ask for: the planform's own (geometry::kMinSolverStations, below
+/// which the resolution check's n/2 says nothing, and kMaxSolverStations, above which the dense solve
+/// takes minutes per angle).
+constexpr int kMinSweepStations = geometry::kMinSolverStations, kMaxSweepStations = geometry::kMaxSolverStations;
 
 /// The request for `choices` on `planform` at the given angles: the planform's settings where a choice
 /// is unset, the thesis solver's stations made odd (its Simpson rule needs an odd count) and its Fourier

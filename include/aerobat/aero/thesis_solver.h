@@ -19,7 +19,8 @@ struct ThesisOptions {
   double marginal_tolerance = 1e-4;  ///< or when |dr| < 0.01 % (the text; the listing says 0.1 %)
   int max_iterations = 20000;
   bool elliptic_start = true;  ///< A_1 = 1, others 0 (the thesis's start); false: start from all zeros
-  /// stations in [kMinSolverStations, kMaxSolverStations] (geometry/planform.h), fourier_terms in
+  /// stations in [kMinSolverStations, kMaxSolverStations + 1] (geometry/planform.h; the largest even count
+  /// made odd), fourier_terms in
   /// [1, stations], relaxation in (0, 1], residual_tolerance in (0, 1), marginal_tolerance in [0, 1) (0: the
   /// marginal-gain rule off), max_iterations >= 1.
   /// @throws InputError naming the first field outside its range and its value.
