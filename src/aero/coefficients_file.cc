@@ -192,6 +192,16 @@ constexpr double kMaxLength_m = 1000.0;      ///< an aircraft dimension: the lar
 constexpr double kMaxForceConstant = 100.0;  ///< k_F: thin-aerofoil theory's 2 pi bounds a section's slope
 constexpr double kMaxAirDensity_kg_m3 = 10.0;  ///< sea level is 1.225
 
+/// A simple-model constant is (rho/2) S k_F summed over a plate: its bound is kMaxForceConstant's over
+/// the area S the constant stands for. Returns "" when `k_kg_m` is within it, else the problem
+/// ("implausible: above (rho/2) S 100 = ... kg/m for <area>").
+std::string simple_constant_problem(double k_kg_m, double rho_kg_m3, double area_m2, const std::string& area) {
+  const double max_k_kg_m = 0.5 * rho_kg_m3 * area_m2 * kMaxForceConstant;
+  if (k_kg_m <= max_k_kg_m) return "";
+  return "implausible: above (rho/2) S 100 = " + std::to_string(max_k_kg_m) + " kg/m for " + area +
+         " (docs/coefficients-format.md)";
+}
+
 double bounded(double value, const yaml::Field& field, double limit, const char* what) {
   if (!(std::abs(value) <= limit)) {
     field.fail(std::string("implausible: magnitude above ") + what + " (docs/coefficients-format.md)");
@@ -340,19 +350,16 @@ CoefficientsFile parse_coefficients_file(const std::string& text, const std::str
   if (const auto vertical = plates.optional("vertical")) {
     c.plates.push_back(read_plate(*vertical, geometry::PlateKind::kVertical));
   }
-  // A simple-model constant is (rho/2) S k_F summed over a plate: bounded by the same magnitude test
-  // on k_F over the strips' whole area.
+  // The simple model's constants, bounded on the strips' whole area.
   double area_m2 = 0.0;
   for (const PlateCoefficients& p : c.plates) {
     for (const Strip& s : p.strips) area_m2 += s.width_m * s.chord_m;
   }
-  const double max_k_kg_m = 0.5 * c.air_density_kg_m3 * area_m2 * kMaxForceConstant;
   for (const char* key : {"k_h_kg_m", "k_hp_kg_m", "k_v_kg_m", "k_vp_kg_m"}) {
     const yaml::Field f = simple.required(key);
-    if (!(yaml::finite(f) <= max_k_kg_m)) {
-      f.fail("implausible: above (rho/2) S 100 = " + std::to_string(max_k_kg_m) +
-             " kg/m for the strips' area S (docs/coefficients-format.md)");
-    }
+    const std::string problem =
+        simple_constant_problem(yaml::finite(f), c.air_density_kg_m3, area_m2, "the strips' area S");
+    if (!problem.empty()) f.fail(problem);
   }
   return c;
 }
@@ -369,31 +376,25 @@ AerodynamicConstants load_coefficients(const std::string& path) {
 
 void check_coefficients_match(const AerodynamicConstants& c, const geometry::Planform& planform,
                               const std::string& source) {
-  if (c.planform_fingerprint == planform.fingerprint()) {
-    if (!c.strips.empty()) return;  // the reader bounded the constants on the strips' area
-    // A simple-model-only file: the same magnitude test on the planform's plates' area.
-    double area_m2 = 0.0;
-    for (const geometry::Plate* plate : planform.plates()) area_m2 += plate->area_m2();
-    const double max_k_kg_m = 0.5 * c.air_density_kg_m3 * area_m2 * kMaxForceConstant;
-    const std::pair<const char*, double> constants[] = {{"simple_model.k_h_kg_m", c.simple.k_h_kg_m},
-                                                         {"simple_model.k_hp_kg_m", c.simple.k_hp_kg_m},
-                                                         {"simple_model.k_v_kg_m", c.simple.k_v_kg_m},
-                                                         {"simple_model.k_vp_kg_m", c.simple.k_vp_kg_m}};
-    for (const auto& [field, value] : constants) {
-      if (!(value <= max_k_kg_m)) {
-        throw InputError(source, 0, field,
-                         "implausible: above (rho/2) S 100 = " + std::to_string(max_k_kg_m) +
-                             " kg/m for the planform's area S (docs/coefficients-format.md)",
-                         std::to_string(value));
-      }
-    }
-    return;
+  if (c.planform_fingerprint != planform.fingerprint()) {
+    throw InputError(source, 0, "planform.fingerprint",
+                     "coefficients were computed for '" + c.aircraft + "' (fingerprint " +
+                         io::hex16(c.planform_fingerprint) + "), not for this planform '" + planform.name + "' (" +
+                         io::hex16(planform.fingerprint()) + "); rerun 'aerobat fit' on it",
+                     io::hex16(c.planform_fingerprint));
   }
-  throw InputError(source, 0, "planform.fingerprint",
-                   "coefficients were computed for '" + c.aircraft + "' (fingerprint " + io::hex16(c.planform_fingerprint) +
-                       "), not for this planform '" + planform.name + "' (" + io::hex16(planform.fingerprint()) +
-                       "); rerun 'aerobat fit' on it",
-                   io::hex16(c.planform_fingerprint));
+  if (!c.strips.empty()) return;  // the reader bounded the constants on the strips' area
+  // A simple-model-only file: the same bound on the planform's plates' area.
+  double area_m2 = 0.0;
+  for (const geometry::Plate* plate : planform.plates()) area_m2 += plate->area_m2();
+  const std::pair<const char*, double> constants[] = {{"simple_model.k_h_kg_m", c.simple.k_h_kg_m},
+                                                       {"simple_model.k_hp_kg_m", c.simple.k_hp_kg_m},
+                                                       {"simple_model.k_v_kg_m", c.simple.k_v_kg_m},
+                                                       {"simple_model.k_vp_kg_m", c.simple.k_vp_kg_m}};
+  for (const auto& [field, value] : constants) {
+    const std::string problem = simple_constant_problem(value, c.air_density_kg_m3, area_m2, "the planform's area S");
+    if (!problem.empty()) throw InputError(source, 0, field, problem, std::to_string(value));
+  }
 }
 
 }  // namespace aerobat::aero

@@ -237,7 +237,8 @@ TEST(CoefficientsFile, ASimpleModelAloneIsWrittenWithoutPlatesAndReadsBackExactl
 }
 
 TEST(CoefficientsFile, ASimpleModelAlonesConstantsAreBoundedOnThePlanformsAreaWhenTheyMeetIt) {
-  // The Nexus's plates: about 0.2 m^2 in all, so (rho/2) S 100 is about 12 kg/m.
+  // The Nexus's plates: 0.313 m^2 in all (0.227 + 0.0857, the S that `aerobat fit planforms/nexus.yaml`
+  // prints), so (rho/2) S 100 is about 19 kg/m.
   double area_m2 = 0.0;
   for (const geometry::Plate* plate : testing::nexus().plates()) area_m2 += plate->area_m2();
   const double bound = 0.5 * testing::nexus().air_density_kg_m3 * area_m2 * 100.0;

@@ -17,6 +17,7 @@
 #include "aerobat/simulation/critical_rate.h"
 #include "aerobat/simulation/outcome.h"
 #include "aerobat/simulation/scenario.h"
+#include "closed_loop_support.h"
 #include "test_support.h"
 
 namespace aerobat::simulation {
@@ -107,11 +108,7 @@ class ThrowingModel final : public dynamics::AeroModel {
 template <typename Error>
 ClosedLoopResult run_with_throwing_plant() {
   const dynamics::Vehicle plant(nexus(), std::make_shared<ThrowingModel<Error>>());
-  const aero::AerodynamicConstants& c = nexus_constants();
-  control::BacksteppingController controller(
-      control::ForceModel{c.simple, nexus().air_density_kg_m3, nexus().propeller->disc_area_m2(), nexus().mass->mass_kg},
-      nexus().mass->inertia_B_kg_m2, plant.propeller(), control::ControllerGains{},
-      control::make_lookup_rule("beta_coordinated"));
+  control::BacksteppingController controller = testing::nexus_controller(plant);
   const auto trajectory = control::four_point_hover_trajectory(Eigen::Vector3d(0, 0, -5), 4.0, 5.0);
   Estimator estimator(EstimatorNoise{});
   ClosedLoopOptions options;

@@ -15,6 +15,7 @@
 #include "aerobat/simulation/compare.h"
 #include "aerobat/simulation/log_reader.h"
 #include "aerobat/simulation/monte_carlo.h"
+#include "closed_loop_support.h"
 #include "test_support.h"
 #include "validation_support.h"
 
@@ -128,11 +129,7 @@ TEST(ClosedLoopOptions, TheDefaultsValidateAndEachRuleNamesItsField) {
 
 TEST(ClosedLoopOptions, TheClosedLoopRefusesARunWithoutASingleStepNamingTheDuration) {
   const dynamics::Vehicle plant(nexus(), std::make_shared<dynamics::SimpleModel>(nexus_constants().simple));
-  const aero::AerodynamicConstants& c = nexus_constants();
-  control::BacksteppingController controller(
-      control::ForceModel{c.simple, nexus().air_density_kg_m3, nexus().propeller->disc_area_m2(), nexus().mass->mass_kg},
-      nexus().mass->inertia_B_kg_m2, plant.propeller(), control::ControllerGains{},
-      control::make_lookup_rule("beta_coordinated"));
+  control::BacksteppingController controller = testing::nexus_controller(plant);
   const auto trajectory = control::four_point_hover_trajectory(Eigen::Vector3d(0, 0, -5), 4.0, 5.0);
   Estimator estimator(EstimatorNoise{});
   ClosedLoopOptions o;

@@ -94,10 +94,6 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     for (const CLI::App* sub : app.get_subcommands()) err << "run 'aerobat " << sub->get_name() << " --help' for usage\n";
     if (app.get_subcommands().empty()) err << "run 'aerobat --help' for usage\n";
     return 2;
-  } catch (const InputError& e) {
-    // A name the library could not read while the options were bound (add_choice): one line, exit 1.
-    err << "aerobat: error: " << e.what() << "\n";
-    return 1;
   }
 
   for (const auto& [sub, c] : subcommands) {

@@ -35,6 +35,10 @@ constexpr unsigned kMaxThreads = 1024;
 /// @throws InputError naming the option and the text
 void check_numbers_strictly(const CLI::App& command);
 
+// The binding helpers' callbacks run while the command line is parsed, before --help and the usage
+// checks: they only store a value that their ->check() has already accepted, and never throw. A rule
+// on a value belongs in the option's check or in the command's run.
+
 /// An option whose value is one name of an enum's table (io/names.h), bound to the library's own field
 /// (an E, or a std::optional<E> that stays unset unless given and the library then takes its own
 /// default): the choices and the check come from the table.

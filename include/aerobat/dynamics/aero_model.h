@@ -68,6 +68,8 @@ class FiniteSectionModel final : public AeroModel {
   /// @param cg_B_m CG position in B from the planform's reference point (strip positions are given from it)
   /// @param propeller the planform's propeller (hub and diameter), needed by the momentum slipstream only
   /// @throws InputError if options.slipstream is kMomentum and `propeller` is null (field "propeller")
+  /// @throws InputError if `constants` have no strips (a simple-model-only file from `aerobat identify`;
+  ///         field "plates", file constants.source), or options are outside their ranges (validate())
   FiniteSectionModel(const aero::AerodynamicConstants& constants, const Eigen::Vector3d& cg_B_m,
                      FiniteSectionOptions options = {}, const geometry::Propeller* propeller = nullptr);
   Wrench wrench(const Eigen::Vector3d& v_B_mps, const Eigen::Vector3d& w_B_radps, double wake_mps) const override;
