@@ -125,6 +125,13 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_dir.cc PROPERTIES 
 add_executable(aerobat_cli apps/aerobat/main.cc)
 set_target_properties(aerobat_cli PROPERTIES OUTPUT_NAME aerobat)
 target_link_libraries(aerobat_cli PRIVATE aerobat_commands aerobat_warnings)
+# Third-party libraries from their static archives: 9 shared objects to load instead of 27 at every
+# command's start (cmake/StaticThirdParty.cmake, docs/performance.md). Off for the sanitizer builds.
+option(AEROBAT_STATIC_THIRD_PARTY "Link the aerobat executable against the static archives of its third-party libraries" ON)
+if(AEROBAT_STATIC_THIRD_PARTY AND NOT AEROBAT_SANITIZE AND NOT AEROBAT_FUZZ)
+  include(cmake/StaticThirdParty.cmake)
+  aerobat_link_third_party_statically(aerobat_cli Ceres::ceres ${AEROBAT_STAGE_TARGETS} aerobat_commands)
+endif()
 
 # The Python module (python/, docs/python.md): ON when pybind11 and Debian's Python are found, except in
 # the sanitizer and fuzz builds (an instrumented module cannot be loaded by a plain interpreter).
