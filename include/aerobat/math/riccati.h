@@ -6,7 +6,7 @@
 // the math leaf: includes only Eigen, so it reports with a status and the caller decides (control/lqr.h
 // turns every status but kConverged into a NumericalError).
 //
-// Method (docs/references.md, "Linear-quadratic regulator"):
+// Method (docs/references.md, "Linear-quadratic regulator (issue 17)"):
 //  1. The matrix sign function of the Hamiltonian H = [A, -G; -Q, -A^T], G = B R^-1 B^T, by Newton's
 //     iteration Z <- (c Z + (c Z)^-1) / 2 with Byers's determinant scaling c = |det Z|^(-1/2n), switched
 //     off once the iteration is close (then it converges quadratically). If the CARE has a stabilising
