@@ -9,6 +9,11 @@
 //  - ThesisSolve:              algorithm A.1 (81 stations, N = 5) at 10 deg, for comparison.
 //  - SweepMultiSurfaceNexus:   the multi-surface lifting line's 91-angle sweep of the Nexus horizontal
 //                              plate (wing and tail, n stations each), default SweepOptions.
+//  - SweepPath:                the crossover of the dense and the structured Newton path
+//                              (docs/lifting-line.md, section 3, "Large n"): a sweep at n stations with
+//                              its check at n/2, both on the path chosen by the second argument (0 dense,
+//                              1 structured), on the Nexus vertical plate (asymmetric) or rectangular AR 6
+//                              (symmetric; third argument 0 or 1), 0..9 deg (fourth argument 9) or 0..90.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -91,7 +96,7 @@ void BM_SweepNewton(benchmark::State& state) {
   options.stations = static_cast<int>(state.range(0));
   run_sweep(state, options);
 }
-BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 void BM_SweepNewtonBare(benchmark::State& state) {
   aerobat::aero::SweepOptions options;
@@ -137,5 +142,31 @@ void BM_SweepMultiSurfaceNexus(benchmark::State& state) {
   state.SetLabel("surfaces=2 stations_each=" + std::to_string(stations));
 }
 BENCHMARK(BM_SweepMultiSurfaceNexus)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+
+void BM_SweepPath(benchmark::State& state) {
+  static const aerobat::geometry::Planform nexus =
+      aerobat::geometry::load_planform(std::string(AEROBAT_SOURCE_DIR) + "/planforms/nexus.yaml");
+  const int stations = static_cast<int>(state.range(0));
+  const bool structured = state.range(1) != 0;
+  const aerobat::geometry::Plate& plate = state.range(2) == 0 ? *nexus.vertical : rectangular_ar6_plate();
+  const int last_deg = static_cast<int>(state.range(3));
+  const aerobat::aero::FlatPlateLaw law;
+  std::vector<double> alphas;
+  for (int deg = 0; deg <= last_deg; ++deg) alphas.push_back(deg * kDegToRad);
+  aerobat::aero::SweepOptions options;
+  options.stations = stations;
+  options.newton.path = structured ? aerobat::aero::NewtonPath::kStructured : aerobat::aero::NewtonPath::kDense;
+  int fallbacks = 0;
+  for (auto _ : state) {
+    std::vector<aerobat::aero::PlateSolution> sweep = aerobat::aero::sweep_newton(plate, law, alphas, options);
+    fallbacks = 0;
+    for (const auto& s : sweep) fallbacks += s.dense_fallbacks;
+    benchmark::DoNotOptimize(sweep);
+  }
+  state.SetLabel(std::string(structured ? "structured" : "dense") + " dense_fallbacks=" + std::to_string(fallbacks));
+}
+BENCHMARK(BM_SweepPath)
+    ->ArgsProduct({{160, 240, 320, 400, 480, 640, 800}, {0, 1}, {0, 1}, {9, 90}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -184,7 +184,10 @@ class ResolutionCheck {
   /// max(relative change of C_N, RMS change of G relative to its RMS); infinity if either failed.
   double change(const PlateSolution& f, const PlateSolution& c) const {
     if (!f.converged() || !c.converged()) return std::numeric_limits<double>::infinity();
-    const Eigen::VectorXd coarse_on_fine = modes_on_fine_ * coarse_.fourier_coefficients(c.G_m);
+    const Eigen::VectorXd coarse_on_fine =
+        fine_.uses_structured_path()
+            ? Eigen::VectorXd(fine_.sine_series_at_stations(coarse_.fourier_coefficients(c.G_m), coarse_.stations().span_m))
+            : Eigen::VectorXd(modes_on_fine_ * coarse_.fourier_coefficients(c.G_m));
     const double G_scale =
         std::max(f.G_m.norm(), kCirculationNoiseChords * fine_.stations().chord_m.maxCoeff() * std::sqrt(f.G_m.size()));
     const double dG = (f.G_m - coarse_on_fine).norm() / G_scale;

@@ -508,5 +508,146 @@ TEST(RegularisedAnswer, EqualsAnIndependentTruncatedFourierLeastSquaresSolve) {
   EXPECT_GT(library.residual, 0.01) << "a least-squares answer, not a solution of all 80 equations";
 }
 
+// --- The structured path at large n (docs/lifting-line.md, section 3, "Large n") -----------------
+
+/// A straight-tapered wing, 1.2 m span, root chord 0.3 m, tip chords 0.12 m (symmetric) or, with
+/// `asymmetric`, 0.12 m at the port tip and 0.2 m at the starboard one.
+geometry::Plate tapered_plate(bool asymmetric) {
+  geometry::Surface s;
+  s.name = "wing";
+  s.stations = {{-0.6, 0.05, 0.12}, {0.0, 0.0, 0.3}, {0.6, asymmetric ? 0.03 : 0.05, asymmetric ? 0.2 : 0.12}};
+  geometry::Plate p;
+  p.surfaces = {s};
+  return p;
+}
+
+TEST(StructuredPath, MulthoppsClosedFormDownwashEqualsTheProductForm) {
+  // The product S diag(m) S sums n terms of size up to n: its rounding is ~ n eps of the largest entry.
+  constexpr double kRoundingOfTheProduct = 1e-13;
+  const geometry::Planform planform = shipped_planform("nexus");
+  FlatPlateLaw law;
+  NewtonOptions dense, structured;
+  dense.path = NewtonPath::kDense;
+  structured.path = NewtonPath::kStructured;
+  for (const geometry::Plate* plate : planform.plates()) {
+    for (int n : {9, 24, 81, 200}) {
+      const NewtonLiftingLine product(*plate, n, law, dense), closed(*plate, n, law, structured);
+      ASSERT_FALSE(product.uses_structured_path());
+      ASSERT_TRUE(closed.uses_structured_path());
+      const Eigen::MatrixXd& D = product.downwash_operator();
+      EXPECT_LT((closed.downwash_operator() - D).lpNorm<Eigen::Infinity>(), kRoundingOfTheProduct * D.lpNorm<Eigen::Infinity>())
+          << n << " stations";
+    }
+  }
+}
+
+TEST(StructuredPath, FourierCoefficientsBySineTransformEqualTheMatrixProduct) {
+  constexpr double kRounding = 1e-14;  // an FFT of length 2(n+1) against n-term dot products
+  const geometry::Planform planform = shipped_planform("nexus");
+  FlatPlateLaw law;
+  NewtonOptions dense, structured;
+  dense.path = NewtonPath::kDense;
+  structured.path = NewtonPath::kStructured;
+  for (int n : {20, 81, 200}) {
+    const NewtonLiftingLine a(*planform.vertical, n, law, dense), b(*planform.vertical, n, law, structured);
+    const Eigen::VectorXd G = a.solve(deg(10), Eigen::VectorXd::Zero(n)).G_m;
+    const Eigen::VectorXd A = a.fourier_coefficients(G);
+    EXPECT_LT((b.fourier_coefficients(G) - A).lpNorm<Eigen::Infinity>(), kRounding * A.lpNorm<Eigen::Infinity>()) << n;
+  }
+}
+
+TEST(StructuredPath, AgreesWithTheDensePathWithinTheSolverTolerance) {
+  // Both paths stop at max |R_i| <= 1e-10 mean chords; before the section law's peak every eigenvalue
+  // of J is >= 1 (docs/lifting-line.md, section 4), so their answers differ by a few times that.
+  constexpr double kAgreement = 1e-8;  // relative to the largest circulation, and on C_L and C_N
+  constexpr int kStations = 160;
+  const geometry::Planform nexus = shipped_planform("nexus");
+  const geometry::Planform rectangular = shipped_planform("rectangular_ar6");
+  const geometry::Planform elliptic = shipped_planform("elliptic_ar8");
+  const geometry::Plate tapered = tapered_plate(false), skewed = tapered_plate(true);
+  const struct {
+    const char* name;
+    const geometry::Plate* plate;
+    bool symmetric;
+  } cases[] = {{"rectangular AR 6", &rectangular.horizontal, true},
+               {"elliptic AR 8", &elliptic.horizontal, true},
+               {"tapered", &tapered, true},
+               {"asymmetric taper", &skewed, false},
+               {"Nexus horizontal", &nexus.horizontal, true},
+               {"Nexus vertical", &*nexus.vertical, false}};
+  FlatPlateLaw law;
+  for (const auto& c : cases) {
+    SweepOptions dense, structured;
+    dense.stations = structured.stations = kStations;
+    dense.check_resolution = structured.check_resolution = false;
+    dense.regularise = structured.regularise = false;
+    dense.newton.path = NewtonPath::kDense;
+    structured.newton.path = NewtonPath::kStructured;
+    EXPECT_EQ(NewtonLiftingLine(*c.plate, kStations, law, structured.newton).uses_symmetry(), c.symmetric) << c.name;
+    const auto a = sweep_newton(*c.plate, law, degrees(0, 40, 5), dense);
+    const auto b = sweep_newton(*c.plate, law, degrees(0, 40, 5), structured);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_TRUE(a[i].converged() && b[i].converged()) << c.name << " at index " << i;
+      EXPECT_EQ(b[i].dense_fallbacks, 0) << c.name << ": GMRES solved every step before the peak";
+      const double G_scale = std::max(a[i].G_m.lpNorm<Eigen::Infinity>(), 1e-3);
+      EXPECT_LT((a[i].G_m - b[i].G_m).lpNorm<Eigen::Infinity>(), kAgreement * G_scale) << c.name << " " << i;
+      EXPECT_NEAR(a[i].CL, b[i].CL, kAgreement * std::max(std::abs(a[i].CL), 1e-3)) << c.name << " " << i;
+      EXPECT_NEAR(a[i].CN, b[i].CN, kAgreement * std::max(std::abs(a[i].CN), 1e-3)) << c.name << " " << i;
+    }
+  }
+}
+
+TEST(StructuredPath, TakesOverAboveTheDenseStationLimitsOnly) {
+  const geometry::Planform nexus = shipped_planform("nexus");
+  const geometry::Planform rectangular = shipped_planform("rectangular_ar6");
+  FlatPlateLaw law;
+  EXPECT_FALSE(NewtonLiftingLine(*nexus.vertical, kDenseStationLimit, law).uses_structured_path());
+  EXPECT_TRUE(NewtonLiftingLine(*nexus.vertical, kDenseStationLimit + 1, law).uses_structured_path());
+  EXPECT_FALSE(NewtonLiftingLine(rectangular.horizontal, kDenseStationLimitSymmetric, law).uses_structured_path());
+  EXPECT_TRUE(NewtonLiftingLine(rectangular.horizontal, kDenseStationLimitSymmetric + 1, law).uses_structured_path());
+}
+
+TEST(StructuredPath, EllipticWingEqualsTheOneEquationSolutionOnTheStructuredPath) {
+  constexpr double kRelativeTolerance = 1e-6;  // as KnownAnswers.EllipticWingEqualsTheOneEquationSolutionAtEveryAngle
+  const geometry::Planform planform = shipped_planform("elliptic_ar8");
+  const double AR = planform.horizontal.aspect_ratio();
+  FlatPlateLaw law;
+  SweepOptions options;
+  options.stations = 500;  // and the check at 250, both on the structured path
+  options.newton.path = NewtonPath::kStructured;
+  const auto sweep = sweep_newton(planform.horizontal, law, degrees(1, 89, 4), options);
+  for (const PlateSolution& s : sweep) {
+    const EllipticWingAnswer exact = elliptic_wing_flat_plate(s.alpha_rad, AR);
+    ASSERT_TRUE(exact.on_branch);
+    EXPECT_TRUE(s.converged());
+    EXPECT_FALSE(s.regularised);
+    EXPECT_FALSE(s.resolution_dependent);
+    EXPECT_NEAR(s.CL, exact.CL, kRelativeTolerance * std::abs(exact.CL)) << "alpha = " << s.alpha_rad * 180 / kPi;
+  }
+}
+
+TEST(StructuredPath, LinearLawReproducesGlauertsRectangularLiftSlopes) {
+  constexpr double kRelativeTolerance = 1e-3;  // as KnownAnswers.LinearLawReproducesGlauertsRectangularLiftSlopes
+  constexpr double kSmallAngle = 1e-5;
+  const struct {
+    const char* file;
+    double slope_per_rad;  // docs/references.md, Glauert's series converged
+  } cases[] = {{"rectangular_ar4", 4.02839}, {"rectangular_ar6", 4.53042}, {"rectangular_ar8", 4.83770},
+               {"rectangular_ar10", 5.04679}};
+  LinearLaw law;
+  NewtonOptions structured;
+  structured.path = NewtonPath::kStructured;
+  for (const auto& c : cases) {
+    const geometry::Planform planform = shipped_planform(c.file);
+    for (int n : {200, 1000}) {
+      NewtonLiftingLine solver(planform.horizontal, n, law, structured);
+      const PlateSolution s = solver.solve(kSmallAngle, Eigen::VectorXd::Zero(n));
+      ASSERT_TRUE(s.converged());
+      EXPECT_EQ(s.dense_fallbacks, 0);
+      EXPECT_NEAR(s.CL / kSmallAngle, c.slope_per_rad, kRelativeTolerance * c.slope_per_rad) << c.file << " " << n;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace aerobat::aero

@@ -57,6 +57,9 @@ struct PlateSolution {
   double CDi = 0.0;  ///< induced drag coefficient, (1/S) integral c c_l sin(alpha - a_eff) ds
   SolveStatus status = SolveStatus::kMaxIterations;
   int iterations = 0;
+  /// Newton's structured path (newton_solver.h, NewtonPath::kStructured): the steps GMRES did not solve
+  /// to its tolerance, solved by the dense LU instead. Always 0 on the dense path.
+  int dense_fallbacks = 0;
   double residual = 0.0;  ///< solver's residual measure (newton: max |R_i| / mean chord; thesis: r of eq. A.40)
   /// Resolution check (sweep.h): true when the answer changes by more than the tolerance between n and
   /// n/2 stations; false when it does not; only set by the fast sweep.
