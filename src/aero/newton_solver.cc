@@ -365,24 +365,44 @@ PlateSolution NewtonLiftingLine::solve(double alpha_rad, const Eigen::VectorXd& 
   return sol;
 }
 
-PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, const Eigen::VectorXd& A_initial,
-                                                 Eigen::VectorXd* A_out) const {
+NewtonLiftingLine::TruncatedBasis NewtonLiftingLine::truncated_basis(int terms) const {
   const int n = stations_.size();
   AEROBAT_ASSERT(terms >= 1 && terms <= n, "terms = " << terms << " must be in [1, " << n << "]");
-  AEROBAT_ASSERT(A_initial.size() == terms, "initial coefficients: " << A_initial.size() << " != " << terms);
   const double two_b = 2.0 * stations_.span_m;
   // G = G_of_A A and w = w_of_A A (eqs. A.36, A.37 with the principal-value downwash of a sine mode).
-  const Eigen::MatrixXd G_of_A = two_b * sine_.leftCols(terms);
-  Eigen::MatrixXd w_of_A = sine_.leftCols(terms);
-  for (int m = 0; m < terms; ++m) w_of_A.col(m) *= (m + 1);
-  for (int i = 0; i < n; ++i) w_of_A.row(i) /= std::sin(stations_.theta_rad[i]);
+  TruncatedBasis basis;
+  basis.G_of_A = two_b * sine_.leftCols(terms);
+  basis.w_of_A = sine_.leftCols(terms);
+  for (int m = 0; m < terms; ++m) basis.w_of_A.col(m) *= (m + 1);
+  for (int i = 0; i < n; ++i) basis.w_of_A.row(i) /= std::sin(stations_.theta_rad[i]);
+  return basis;
+}
+
+PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, const Eigen::VectorXd& A_initial,
+                                                 Eigen::VectorXd* A_out) const {
+  return solve_truncated(alpha_rad, truncated_basis(terms), A_initial, A_out);
+}
+
+PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, const TruncatedBasis& basis,
+                                                 const Eigen::VectorXd& A_initial, Eigen::VectorXd* A_out) const {
+  const int n = stations_.size();
+  const int terms = static_cast<int>(basis.G_of_A.cols());
+  AEROBAT_ASSERT(basis.G_of_A.rows() == n, "a basis for " << basis.G_of_A.rows() << " stations, not " << n);
+  AEROBAT_ASSERT(A_initial.size() == terms, "initial coefficients: " << A_initial.size() << " != " << terms);
+  const Eigen::MatrixXd& G_of_A = basis.G_of_A;
+  const Eigen::MatrixXd& w_of_A = basis.w_of_A;
 
   PlateSolution sol;
   sol.alpha_rad = alpha_rad;
   sol.stations = stations_;
-  Eigen::VectorXd A = A_initial, R, e, R_trial;
+  // The iteration's arrays, sized once (each product below is the one a fresh temporary would hold).
+  Eigen::VectorXd A = A_initial, R, e, R_trial, G(n), w(n), gradient(terms), delta(terms), trial(terms);
+  Eigen::MatrixXd J(n, terms), H(terms, terms), damped(terms, terms);
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(terms);
   auto evaluate = [&](const Eigen::VectorXd& coeffs, Eigen::VectorXd& res, Eigen::VectorXd* de) {
-    residual(alpha_rad, G_of_A * coeffs, w_of_A * coeffs, res, de);
+    G.noalias() = G_of_A * coeffs;
+    w.noalias() = w_of_A * coeffs;
+    residual(alpha_rad, G, w, res, de);
   };
   evaluate(A, R, &e);
   double damping = tolerances::kInitialDamping;
@@ -394,8 +414,8 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
       sol.status = SolveStatus::kNonFinite;
       break;
     }
-    const Eigen::MatrixXd J = G_of_A + e.asDiagonal() * w_of_A;
-    const Eigen::VectorXd gradient = J.transpose() * R;
+    J.noalias() = G_of_A + e.asDiagonal() * w_of_A;
+    gradient.noalias() = J.transpose() * R;
     // Stationarity, scale-free: the residual is (numerically) orthogonal to the Jacobian's range.
     const double scale = J.norm() * R.norm();
     if (residual_norm(R) <= options_.tolerance ||
@@ -404,13 +424,15 @@ PlateSolution NewtonLiftingLine::solve_truncated(double alpha_rad, int terms, co
       break;
     }
     if (iteration == max_iterations) break;
-    const Eigen::MatrixXd H = J.transpose() * J;
+    H.noalias() = J.transpose() * J;
     bool accepted = false;
     for (int k = 0; k <= options_.max_backtracks; ++k) {
-      Eigen::MatrixXd damped = H;
+      damped = H;
       damped.diagonal() += damping * H.diagonal().cwiseMax(tolerances::kDiagonalFloor * H.diagonal().maxCoeff());
-      const Eigen::VectorXd delta = damped.ldlt().solve(-gradient);
-      evaluate(A + delta, R_trial, nullptr);
+      ldlt.compute(damped);
+      delta = ldlt.solve(-gradient);
+      trial = A + delta;
+      evaluate(trial, R_trial, nullptr);
       if (all_finite(R_trial) && R_trial.squaredNorm() < R.squaredNorm()) {
         A += delta;
         damping = std::max(damping / 3.0, tolerances::kMinDamping);

@@ -115,9 +115,10 @@ std::vector<PlateSolution> newton_path(const NewtonLiftingLine& solver, const st
 
 std::vector<PlateSolution> truncated_path(const NewtonLiftingLine& solver, int terms,
                                           const std::vector<double>& alphas, double max_step) {
+  const NewtonLiftingLine::TruncatedBasis basis = solver.truncated_basis(terms);
   return continuation(
       alphas, max_step, terms,
-      [&](double a, const Eigen::VectorXd& A) { return solver.solve_truncated(a, terms, A, nullptr); },
+      [&](double a, const Eigen::VectorXd& A) { return solver.solve_truncated(a, basis, A, nullptr); },
       [&](const PlateSolution& s) { return Eigen::VectorXd(solver.fourier_coefficients(s.G_m).head(terms)); });
 }
 
@@ -136,13 +137,15 @@ constexpr int kTruncatedContinuations = 3;
 void retry_failed_truncated(const NewtonLiftingLine& solver, int terms, const std::vector<double>& alphas,
                             std::vector<PlateSolution>& regular) {
   const std::vector<PlateSolution> path = regular;
+  std::unique_ptr<NewtonLiftingLine::TruncatedBasis> basis;  // built at the first failed angle
   for (std::size_t i = 0; i < alphas.size(); ++i) {
     if (path[i].converged()) continue;
+    if (!basis) basis = std::make_unique<NewtonLiftingLine::TruncatedBasis>(solver.truncated_basis(terms));
     for (int k = 0; k < kTruncatedContinuations && regular[i].status == SolveStatus::kMaxIterations &&
                     regular[i].G_m.size() == solver.stations().size();
          ++k) {
       const Eigen::VectorXd start = solver.fourier_coefficients(regular[i].G_m).head(terms);
-      PlateSolution again = solver.solve_truncated(alphas[i], terms, start, nullptr);
+      PlateSolution again = solver.solve_truncated(alphas[i], *basis, start, nullptr);
       again.iterations += regular[i].iterations;
       regular[i] = std::move(again);
     }
@@ -157,7 +160,7 @@ void retry_failed_truncated(const NewtonLiftingLine& solver, int terms, const st
     if (near.size() > static_cast<std::size_t>(kTruncatedRetryNeighbours)) near.resize(kTruncatedRetryNeighbours);
     for (const std::size_t j : near) {
       const Eigen::VectorXd start = solver.fourier_coefficients(path[j].G_m).head(terms);
-      PlateSolution retry = solver.solve_truncated(alphas[i], terms, start, nullptr);
+      PlateSolution retry = solver.solve_truncated(alphas[i], *basis, start, nullptr);
       if (retry.converged()) {
         retry.iterations += regular[i].iterations;
         regular[i] = std::move(retry);
@@ -172,6 +175,7 @@ void retry_failed_truncated(const NewtonLiftingLine& solver, int terms, const st
 class ResolutionCheck {
  public:
   ResolutionCheck(const NewtonLiftingLine& fine, const NewtonLiftingLine& coarse) : fine_(fine), coarse_(coarse) {
+    if (fine.uses_structured_path()) return;  // the coarse series by a sine transform (change() below)
     const Eigen::VectorXd& theta = fine.stations().theta_rad;
     const int modes = coarse.stations().size();
     modes_on_fine_.resize(theta.size(), modes);

@@ -67,6 +67,15 @@ class NewtonLiftingLine {
   /// all n stations by Levenberg-Marquardt from A_initial (size terms). Converged means stationary.
   PlateSolution solve_truncated(double alpha_rad, int terms, const Eigen::VectorXd& A_initial,
                                 Eigen::VectorXd* A_out) const;
+  /// The truncated series' G = G_of_A A and w = w_of_A A at the stations (eqs. A.36, A.37), for `terms`
+  /// modes: built once for a sweep's many truncated solves.
+  struct TruncatedBasis {
+    Eigen::MatrixXd G_of_A, w_of_A;
+  };
+  TruncatedBasis truncated_basis(int terms) const;
+  /// solve_truncated with the basis of truncated_basis(terms) (the same answer).
+  PlateSolution solve_truncated(double alpha_rad, const TruncatedBasis& basis, const Eigen::VectorXd& A_initial,
+                                Eigen::VectorXd* A_out) const;
 
   /// The consistency residual R_i = G_i - (c_i/2) c_l(a_eff,i) at all n stations, and its exact
   /// Jacobian dR/dG = I + diag(e) D (what solve() factorises, before the symmetric reduction).
