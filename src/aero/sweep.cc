@@ -567,6 +567,7 @@ std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const
                  "the thesis solver has only the merged lifting line");
   std::vector<PlateSweep> out;
   for (const geometry::Plate* plate : planform.plates()) {
+    if (request.only_plate && plate->kind != *request.only_plate) continue;
     // Per plate: flat_plate_measured's post-stall normal force depends on the plate's aspect ratio.
     const std::unique_ptr<SectionLaw> law =
         make_section_law(request.section_law, plate->aspect_ratio(), request.section_table.get());

@@ -177,15 +177,11 @@ int run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   if (a.plate == "vertical" && !p.planform.vertical) {
     throw InputError(a.planform, 0, "--plate", "the planform has no vertical plate", a.plate);
   }
-  std::vector<aero::PlateSweep> sweeps = aero::sweep_planform(p.planform, p.request);
+  // Only the requested plate is swept (each plate's sweep is independent of the other's).
   if (a.plate != "all") {
-    const auto kind = a.plate == "vertical" ? geometry::PlateKind::kVertical : geometry::PlateKind::kHorizontal;
-    std::vector<aero::PlateSweep> kept;
-    for (auto& s : sweeps) {
-      if (s.plate->kind == kind) kept.push_back(std::move(s));
-    }
-    sweeps = std::move(kept);
+    p.request.only_plate = a.plate == "vertical" ? geometry::PlateKind::kVertical : geometry::PlateKind::kHorizontal;
   }
+  const std::vector<aero::PlateSweep> sweeps = aero::sweep_planform(p.planform, p.request);
   const std::string csv = a.per_station ? stations_csv(sweeps) : angles_csv(sweeps);
   std::ostream& summary = a.output.empty() ? err : out;
   if (a.output.empty()) {

@@ -80,6 +80,8 @@ struct PlanformSweepRequest {
   int fourier_terms = 5;  ///< thesis only
   int regularised_terms = 9;
   std::vector<double> alphas_rad;
+  /// Sweep only this plate (the CLI's --plate); every plate of the planform when unset.
+  std::optional<geometry::PlateKind> only_plate;
 };
 
 struct PlateSweep {
