@@ -96,7 +96,7 @@ void BM_SweepNewton(benchmark::State& state) {
   options.stations = static_cast<int>(state.range(0));
   run_sweep(state, options);
 }
-BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
 
 void BM_SweepNewtonBare(benchmark::State& state) {
   aerobat::aero::SweepOptions options;
