@@ -41,14 +41,23 @@ Eigen::Matrix<double, 10, 1> hermite9(double T, const std::array<double, 5>& sta
 
 /// d^k/dtau^k at tau of the polynomial in s = tau / T whose coefficients hermite9 returned; T_k =
 /// std::pow(T, k), which PiecewiseTrajectory keeps for each segment.
-double evaluate(const Eigen::Matrix<double, 10, 1>& c, int k, double tau, double T, double T_k) {
-  const double s = tau / T;
-  double value = 0.0;
+/// The k-th derivative's coefficients in powers of s: n (n-1) ... (n-k+1) c_n at n >= k (0 below).
+Eigen::Matrix<double, 10, 1> derivative_coefficients(const Eigen::Matrix<double, 10, 1>& c, int k) {
+  Eigen::Matrix<double, 10, 1> d = Eigen::Matrix<double, 10, 1>::Zero();
   for (int n = 9; n >= k; --n) {
     double factor = 1.0;
     for (int i = 0; i < k; ++i) factor *= n - i;
-    value = value * s + factor * c[n];
+    d[n] = factor * c[n];
   }
+  return d;
+}
+
+/// The k-th time derivative at tau of a segment of duration T (T_k = T^k), by Horner's rule on the
+/// k-th derivative's coefficients d (derivative_coefficients).
+double evaluate(const Eigen::Matrix<double, 10, 1>& d, int k, double tau, double T, double T_k) {
+  const double s = tau / T;
+  double value = 0.0;
+  for (int n = 9; n >= k; --n) value = value * s + d[n];
   return value / T_k;
 }
 
@@ -107,9 +116,14 @@ PiecewiseTrajectory::PiecewiseTrajectory(std::string name, std::vector<HermiteSe
     : name_(std::move(name)), segments_(std::move(segments)) {
   AEROBAT_ASSERT(!segments_.empty(), "a piecewise trajectory needs a segment");
   for (const HermiteSegment& seg : segments_) {
-    std::array<double, 5> powers{};
-    for (int k = 0; k < 5; ++k) powers[static_cast<std::size_t>(k)] = std::pow(seg.duration_s, k);
-    duration_powers_.push_back(powers);
+    SegmentTables tables;
+    for (std::size_t k = 0; k < 5; ++k) {
+      tables.duration_powers[k] = std::pow(seg.duration_s, static_cast<int>(k));
+      for (std::size_t q = 0; q < 4; ++q) {
+        tables.derivative_coefficients[q][k] = derivative_coefficients(seg.coefficients[q], static_cast<int>(k));
+      }
+    }
+    tables_.push_back(tables);
   }
 }
 
@@ -121,15 +135,19 @@ TrajectorySample PiecewiseTrajectory::sample(double t) const {
                              [](double time, const HermiteSegment& s) { return time < s.t0_s; });
   const std::size_t index = it == segments_.begin() ? 0 : static_cast<std::size_t>(it - segments_.begin()) - 1;
   const HermiteSegment& seg = segments_[index];
-  const std::array<double, 5>& powers = duration_powers_[index];
+  const SegmentTables& tables = tables_[index];
+  const std::array<double, 5>& powers = tables.duration_powers;
   const double tau = std::clamp(t - seg.t0_s, 0.0, seg.duration_s);
   TrajectorySample s;
-  for (int k = 0; k < 5; ++k) {
-    const double T_k = powers[static_cast<std::size_t>(k)];
-    for (int axis = 0; axis < 3; ++axis) s.p_I[k][axis] = evaluate(seg.coefficients[axis], k, tau, seg.duration_s, T_k);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double T_k = powers[k];
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      s.p_I[k][static_cast<Eigen::Index>(axis)] =
+          evaluate(tables.derivative_coefficients[axis][k], static_cast<int>(k), tau, seg.duration_s, T_k);
+    }
   }
-  for (int k = 0; k < 3; ++k) {
-    s.beta_rad[k] = evaluate(seg.coefficients[3], k, tau, seg.duration_s, powers[static_cast<std::size_t>(k)]);
+  for (std::size_t k = 0; k < 3; ++k) {
+    s.beta_rad[k] = evaluate(tables.derivative_coefficients[3][k], static_cast<int>(k), tau, seg.duration_s, powers[k]);
   }
   if (t > duration_s() || t < 0.0) {  // clamped: at rest beyond the ends
     for (int k = 1; k < 5; ++k) s.p_I[k].setZero();

@@ -74,9 +74,15 @@ class PiecewiseTrajectory final : public Trajectory {
  private:
   std::string name_;
   std::vector<HermiteSegment> segments_;
-  /// std::pow(duration_s, k), k = 0..4, of each segment (d^k/dt^k = duration_s^-k d^k/ds^k), computed
-  /// once here: pow was a third of the closed loop's sampling time.
-  std::vector<std::array<double, 5>> duration_powers_;
+  /// Per segment, what sample() needs of it, computed once here (the same operations as before, so the
+  /// samples are the same bit for bit): std::pow(duration_s, k), k = 0..4 (d^k/dt^k = duration_s^-k
+  /// d^k/ds^k; pow was a third of the closed loop's sampling time), and the Horner coefficients of the
+  /// k-th derivative in s, n (n-1) ... (n-k+1) c_n, of x, y, z and beta.
+  struct SegmentTables {
+    std::array<double, 5> duration_powers{};
+    std::array<std::array<Eigen::Matrix<double, 10, 1>, 5>, 4> derivative_coefficients;  ///< [x y z beta][k][n]
+  };
+  std::vector<SegmentTables> tables_;
 };
 
 /// A waypoint: where to be, the heading beta there, how long to hold, and how long the transition to
