@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "aerobat/error.h"
 
@@ -105,12 +106,8 @@ SinCos<J2> sin_cos(const J2& a, const SinCos<double>& of_value) {
 }
 SinCos<J2> sin_cos(const J2& a) { return sin_cos(a, sin_cos(a.v)); }
 
-/// sin and cos of x + delta: those known at x when delta is zero (the first chord step of the
-/// look-up starts at the Newton root, whose sines and cosines the residual already computed), else
-/// sin_cos of the new value.
-SinCos<double> sin_cos_reused(const SinCos<double>& at_x, double x, double x_plus_delta) {
-  return x_plus_delta == x ? at_x : sin_cos(x_plus_delta);
-}
+/// The bits of x and y are the same (x == y would also equate -0 and +0, whose sines differ).
+bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 
 /// rot_y from the sine and cosine.
 template <typename S>
@@ -389,6 +386,15 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
 
 // --- Beta-coordinated ----------------------------------------------------------------------------
 
+void BetaCoordinatedLookup::SinCosOfLast::at(double angle) {
+  if (valid && same_bits(angle, angle_rad)) return;
+  const SinCos<double> sc = sin_cos(angle);
+  valid = true;
+  angle_rad = angle;
+  sin = sc.s;
+  cos = sc.c;
+}
+
 /// The Newton step's residual and its Jacobian in (phi, theta, T), analytic: with
 /// R = R_z R_x(phi) R_y(theta), w = R^T u and r = R F_b(w, T) - f,
 ///   dR/dphi = R hat(a), a = R_y^T e_x = (cos theta, 0, sin theta);   dR/dtheta = R hat(e_y);
@@ -398,9 +404,10 @@ LookupResult CoordinatedLookup::lookup(const LookupRequest& req, const ForceMode
 Eigen::Vector3d BetaCoordinatedLookup::residual_and_jacobian(const Eigen::Vector3d& z, double sin_yaw, double cos_yaw,
                                                              const Eigen::Vector3d& f, const Eigen::Vector3d& u,
                                                              const ForceModel& m, Eigen::Matrix3d* jacobian,
-                                                             Eigen::Vector4d* sin_cos_out) {
-  const SinCos<double> roll = sin_cos(z[0]), pitch = sin_cos(z[1]);
-  if (sin_cos_out) *sin_cos_out << roll.s, roll.c, pitch.s, pitch.c;
+                                                             SinCosOfLast* roll_of_z, SinCosOfLast* pitch_of_z) {
+  roll_of_z->at(z[0]);
+  pitch_of_z->at(z[1]);
+  const SinCos<double> roll{roll_of_z->sin, roll_of_z->cos}, pitch{pitch_of_z->sin, pitch_of_z->cos};
   const Eigen::Matrix3d R = rot_zxy(SinCos<double>{sin_yaw, cos_yaw}, roll, pitch);
   const Eigen::Vector3d w = R.transpose() * u;
   const ForceModel::Speeds<double> speeds = m.speeds<double>(w, z[2]);
@@ -473,18 +480,19 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
   const double scale = 1.0 + req.force_I_N.value.norm();
   const Eigen::Vector3d& f = req.force_I_N.value;
   const Eigen::Vector3d& u = req.velocity_I_mps.value;
-  const double yaw = yaw_of(req.beta_rad[0]), sin_yaw = std::sin(yaw), cos_yaw = std::cos(yaw);
+  const double yaw = yaw_of(req.beta_rad[0]);
+  yaw_.at(yaw);
+  const double sin_yaw = yaw_.sin, cos_yaw = yaw_.cos;
   Eigen::Matrix3d jacobian;
   // Fast path while tracking: Newton on the three equations from the previous solution (quadratic, 1-3
   // steps); the bracketed line search otherwise, or when Newton does not settle. Each iterate costs one
   // evaluation of the residual and Jacobian: the one that meets the tolerance is also the acceptance
   // test, and its Jacobian is the one the implicit derivatives below need.
   Eigen::Vector3d z(phi_guess_, theta_guess_, T_guess_);
-  Eigen::Vector4d sin_cos_at_z;  // of phi and theta, from the evaluation at z
   bool newton_ok = has_guess_;
   bool have_jacobian_at_z = false;
   for (int it = 0; newton_ok && it < 6; ++it) {
-    const Eigen::Vector3d r = residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian, &sin_cos_at_z);
+    const Eigen::Vector3d r = residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian, &roll_, &pitch_);
     if (r.norm() < kResidualConverged * scale) {
       have_jacobian_at_z = true;  // converged: below 1e-13 (1 + |f|) it also passes the 1e-12 acceptance
       break;
@@ -503,7 +511,7 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
   has_guess_ = out.converged;
 
   // Implicit derivatives of (phi, theta, T): two chord steps with the exact double Jacobian.
-  if (!have_jacobian_at_z) residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian, &sin_cos_at_z);
+  if (!have_jacobian_at_z) residual_and_jacobian(z, sin_yaw, cos_yaw, f, u, m, &jacobian, &roll_, &pitch_);
   const Eigen::Matrix3d inverse = jacobian.inverse();
   const Vec3<J2> fJ = taylor(req.force_I_N), uJ = taylor(req.velocity_I_mps);
   // The value of beta's yaw is `yaw`: its sine and cosine are already known.
@@ -511,11 +519,14 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
       sin_cos(yaw_of(taylor(req.beta_rad[0], req.beta_rad[1], req.beta_rad[2])), SinCos<double>{sin_yaw, cos_yaw});
   Vec3<J2> zJ;
   zJ << J2(z[0]), J2(z[1]), J2(z[2]);
-  // The first chord step evaluates at z itself: its sines and cosines are those of the residual.
-  const SinCos<double> roll_at_z{sin_cos_at_z[0], sin_cos_at_z[1]}, pitch_at_z{sin_cos_at_z[2], sin_cos_at_z[3]};
+  // The first chord step evaluates at z itself, whose sines and cosines the residual left in roll_ and
+  // pitch_; the second step's correction is often below an ulp, so that the final attitude is at the
+  // second step's angles again.
+  SinCosOfLast roll = roll_, pitch = pitch_;
   auto attitude = [&](const Vec3<J2>& q) {
-    return rot_zxy(yawJ, sin_cos(q[0], sin_cos_reused(roll_at_z, z[0], q[0].v)),
-                   sin_cos(q[1], sin_cos_reused(pitch_at_z, z[1], q[1].v)));
+    roll.at(q[0].v);
+    pitch.at(q[1].v);
+    return rot_zxy(yawJ, sin_cos(q[0], SinCos<double>{roll.sin, roll.cos}), sin_cos(q[1], SinCos<double>{pitch.sin, pitch.cos}));
   };
   for (int k = 0; k < 2; ++k) zJ = zJ - constant_times(inverse, beta_residual<J2>(attitude(zJ), zJ[2], fJ, uJ, m));
   unpack(attitude(zJ), zJ[2], out);

@@ -86,15 +86,25 @@ class BetaCoordinatedLookup final : public LookupRule {
   std::unique_ptr<LookupRule> clone() const override { return std::make_unique<BetaCoordinatedLookup>(*this); }
 
  private:
+  /// sin and cos of the last angle they were taken of: taken again at the same angle (the same bits),
+  /// they are reused instead of recomputed, so the values are those of std::sin and std::cos.
+  struct SinCosOfLast {
+    bool valid = false;
+    double angle_rad = 0.0, sin = 0.0, cos = 0.0;
+    void at(double angle_rad);  ///< makes sin and cos those of angle_rad
+  };
   bool line_search(const LookupRequest& request, const ForceModel& model, Eigen::Vector3d* z);
   /// Residual of the three force equations at z = (phi, theta, T) for the yaw of beta, and its Jacobian;
-  /// with `sin_cos`, also (sin phi, cos phi, sin theta, cos theta) as it computed them.
+  /// `roll` and `pitch` are left holding the sines and cosines of z's phi and theta.
   static Eigen::Vector3d residual_and_jacobian(const Eigen::Vector3d& z, double sin_yaw, double cos_yaw,
                                                const Eigen::Vector3d& force_I_N, const Eigen::Vector3d& velocity_I_mps,
-                                               const ForceModel& model, Eigen::Matrix3d* jacobian,
-                                               Eigen::Vector4d* sin_cos = nullptr);
+                                               const ForceModel& model, Eigen::Matrix3d* jacobian, SinCosOfLast* roll,
+                                               SinCosOfLast* pitch);
   double phi_guess_ = 0.0, theta_guess_ = 1.5707963267948966, T_guess_ = 0.0;
   bool has_guess_ = false;
+  /// Of the yaw (constant while the heading is held) and of the roll and pitch of the last residual
+  /// evaluation, which is at the solution: the next look-up's first Newton iterate is there.
+  SinCosOfLast yaw_, roll_, pitch_;
 };
 
 /// The look-up rules' names, as make_lookup_rule takes them and each rule's name() returns them.
