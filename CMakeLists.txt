@@ -118,9 +118,11 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/multi_surface.cc PROP
 # (the force law's speeds and partials in Jet and Taylor2, the trajectory's Horner loops) were left as
 # calls by GCC's default limit for functions not declared inline, and -fno-semantic-interposition lets a
 # function of the -fPIC library inline another of its own file (the look-up's residual). Neither changes
-# an operation, so the values are the same bit for bit; docs/performance.md.
+# an operation, so the values are the same bit for bit; docs/performance.md. (The limits are GCC's; clang
+# has no such parameters.)
 file(GLOB AEROBAT_ERRNO_FREE_SOURCES ${PROJECT_SOURCE_DIR}/src/control/*.cc ${PROJECT_SOURCE_DIR}/src/dynamics/*.cc)
-set_source_files_properties(${AEROBAT_ERRNO_FREE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-semantic-interposition;--param=max-inline-insns-auto=400;--param=max-inline-insns-single=800")
+set_source_files_properties(${AEROBAT_ERRNO_FREE_SOURCES} PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-semantic-interposition;$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-auto=400>;$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-single=800>")
 # The bundled data (io/data_dir.h): the source tree is a fallback only for executables inside this build
 # tree; an installed aerobat finds share/aerobat beside its bin/. Only this one file sees the paths.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_dir.cc PROPERTIES COMPILE_DEFINITIONS
