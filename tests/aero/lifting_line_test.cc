@@ -134,16 +134,21 @@ TEST(KnownAnswers, EllipticWingEqualsTheOneEquationSolutionAtEveryAngle) {
   }
 }
 
+/// Glauert's lift slopes of the bundled rectangular wings (docs/references.md, his series converged).
+struct GlauertSlope {
+  const char* file;
+  double slope_per_rad;
+};
+constexpr GlauertSlope kGlauertRectangularSlopes[] = {
+    {"rectangular_ar4", 4.02839}, {"rectangular_ar6", 4.53042}, {"rectangular_ar8", 4.83770}, {"rectangular_ar10", 5.04679}};
+constexpr double kGlauertSlopeRelativeTolerance = 1e-3;  // 0.1 %
+constexpr double kGlauertSmallAngle_rad = 1e-5;          // atan2's nonlinearity is O(angle^2)
+
 TEST(KnownAnswers, LinearLawReproducesGlauertsRectangularLiftSlopes) {
-  constexpr double kRelativeTolerance = 1e-3;  // 0.1 %
-  constexpr double kSmallAngle = 1e-5;         // rad: atan2's nonlinearity is O(angle^2)
-  const struct {
-    const char* file;
-    double slope_per_rad;  // docs/references.md, Glauert's series converged
-  } cases[] = {{"rectangular_ar4", 4.02839}, {"rectangular_ar6", 4.53042}, {"rectangular_ar8", 4.83770},
-               {"rectangular_ar10", 5.04679}};
+  constexpr double kRelativeTolerance = kGlauertSlopeRelativeTolerance;
+  constexpr double kSmallAngle = kGlauertSmallAngle_rad;
   LinearLaw law;
-  for (const auto& c : cases) {
+  for (const auto& c : kGlauertRectangularSlopes) {
     const geometry::Planform planform = shipped_planform(c.file);
     NewtonLiftingLine solver(planform.horizontal, 200, law);
     const PlateSolution s = solver.solve(kSmallAngle, Eigen::VectorXd::Zero(200));
@@ -627,17 +632,12 @@ TEST(StructuredPath, EllipticWingEqualsTheOneEquationSolutionOnTheStructuredPath
 }
 
 TEST(StructuredPath, LinearLawReproducesGlauertsRectangularLiftSlopes) {
-  constexpr double kRelativeTolerance = 1e-3;  // as KnownAnswers.LinearLawReproducesGlauertsRectangularLiftSlopes
-  constexpr double kSmallAngle = 1e-5;
-  const struct {
-    const char* file;
-    double slope_per_rad;  // docs/references.md, Glauert's series converged
-  } cases[] = {{"rectangular_ar4", 4.02839}, {"rectangular_ar6", 4.53042}, {"rectangular_ar8", 4.83770},
-               {"rectangular_ar10", 5.04679}};
+  constexpr double kRelativeTolerance = kGlauertSlopeRelativeTolerance;
+  constexpr double kSmallAngle = kGlauertSmallAngle_rad;
   LinearLaw law;
   NewtonOptions structured;
   structured.path = NewtonPath::kStructured;
-  for (const auto& c : cases) {
+  for (const auto& c : kGlauertRectangularSlopes) {
     const geometry::Planform planform = shipped_planform(c.file);
     for (int n : {200, 1000}) {
       NewtonLiftingLine solver(planform.horizontal, n, law, structured);
