@@ -118,8 +118,9 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/aero/multi_surface.cc PROP
 # (the force law's speeds and partials in Jet and Taylor2, the trajectory's Horner loops) were left as
 # calls by GCC's default limit for functions not declared inline, and -fno-semantic-interposition lets a
 # function of the -fPIC library inline another of its own file (the look-up's residual). Neither changes
-# an operation, so the values are the same bit for bit; docs/performance.md. (The limits are GCC's; clang
-# has no such parameters.)
+# an operation on baseline x86-64, which has no fused multiply-add for GCC's default -ffp-contract=fast
+# to form, so the values are the same bit for bit there (on a target with FMA, inlining can fuse
+# differently); docs/performance.md. (The limits are GCC's; clang has no such parameters.)
 file(GLOB AEROBAT_ERRNO_FREE_SOURCES ${PROJECT_SOURCE_DIR}/src/control/*.cc ${PROJECT_SOURCE_DIR}/src/dynamics/*.cc)
 set_source_files_properties(${AEROBAT_ERRNO_FREE_SOURCES} PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fno-semantic-interposition;$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-auto=400>;$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-single=800>")
@@ -134,7 +135,8 @@ target_link_libraries(aerobat_cli PRIVATE aerobat_commands aerobat_warnings)
 # Third-party libraries from their static archives: 9 shared objects to load instead of 27 at every
 # command's start (cmake/StaticThirdParty.cmake, docs/performance.md). Off for the sanitizer builds.
 option(AEROBAT_STATIC_THIRD_PARTY "Link the aerobat executable against the static archives of its third-party libraries" ON)
-if(AEROBAT_STATIC_THIRD_PARTY AND NOT AEROBAT_SANITIZE AND NOT AEROBAT_FUZZ)
+# Not with BUILD_SHARED_LIBS: the stages' shared objects would bring the shared yaml-cpp beside the archive's.
+if(AEROBAT_STATIC_THIRD_PARTY AND NOT AEROBAT_SANITIZE AND NOT AEROBAT_FUZZ AND NOT BUILD_SHARED_LIBS)
   include(cmake/StaticThirdParty.cmake)
   aerobat_link_third_party_statically(aerobat_cli Ceres::ceres ${AEROBAT_STAGE_TARGETS} aerobat_commands)
 endif()

@@ -32,7 +32,10 @@ function(_aerobat_archive_beside out file)
   get_filename_component(so_dir "${so_dir}" DIRECTORY)
   get_filename_component(a_dir "${archive}" REALPATH)
   get_filename_component(a_dir "${a_dir}" DIRECTORY)
-  if(so_dir STREQUAL a_dir)
+  get_filename_component(name "${archive}" NAME)
+  string(REPLACE "." "_" name "${name}")
+  string(REPLACE "-" "_" name "${name}")
+  if(so_dir STREQUAL a_dir AND NOT _aerobat_no_archive_${name})
     set(${out} "${archive}" PARENT_SCOPE)
   endif()
 endfunction()
@@ -68,7 +71,12 @@ foreach(_runtime gfortran quadmath)                              # ATLAS's LAPAC
   endif()
 endforeach()
 set(_aerobat_archive_needs_libglog_a -lunwind)                   # glog's stack traces
-set(_aerobat_archive_needs_libcholmod_a "${AEROBAT_METIS_LIBRARY}" -lgomp)
+if(AEROBAT_METIS_LIBRARY)
+  set(_aerobat_archive_needs_libcholmod_a "${AEROBAT_METIS_LIBRARY}" -lgomp)
+else()  # CHOLMOD then keeps its shared object, which names METIS itself
+  set(_aerobat_archive_needs_libcholmod_a "")
+  set(_aerobat_no_archive_libcholmod_a TRUE)
+endif()
 set(_aerobat_archive_needs_libatlas_a ${_aerobat_fortran_runtime})  # the last of the BLAS group
 
 function(_aerobat_needs_of out archive)
