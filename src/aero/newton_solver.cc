@@ -167,7 +167,8 @@ bool NewtonLiftingLine::krylov_step(const Eigen::VectorXd& e, const Eigen::Vecto
   // Right-preconditioned GMRES (Saad and Schultz 1986, docs/references.md) on J delta = -R. With
   // J = I + M K, M = diag(e / sin theta) (docs/lifting-line.md, section 4), J K^-1 = K^-1 + M, so the
   // preconditioner P^-1 = K^-1 diag(1/p), p = M + sign(M) diag(K^-1), makes J P^-1 = (K^-1 + M) diag(1/p):
-  // unit diagonal, and the identity plus a part that is small wherever |M| dominates K^-1's 2b/m.
+  // unit diagonal (near unit on a symmetric plate, whose reduced K^-1 has the mirror term too:
+  // docs/lifting-line.md), and the identity plus a part that is small wherever |M| dominates K^-1's 2b/m.
   const int h = unknowns_;
   const Eigen::VectorXd rhs = -R;
   const double rhs_norm = rhs.norm();
@@ -347,6 +348,7 @@ PlateSolution NewtonLiftingLine::solve(double alpha_rad, const Eigen::VectorXd& 
       break;
     }
     ++iteration;
+    if (krylov) ++sol.krylov_steps;
     const double previous_norm = norm;
     g.swap(g_trial);
     w.swap(w_trial);

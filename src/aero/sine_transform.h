@@ -9,7 +9,10 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <utility>
 #include <vector>
+
+#include "aerobat/math/scalar.h"
 
 namespace aerobat::aero {
 
@@ -43,22 +46,22 @@ struct Chirp {
 
 inline const Chirp& chirp_for(int length, Eigen::FFT<double>& fft) {
   thread_local std::map<int, Chirp> cache;
-  Chirp& c = cache[length];
-  if (c.length == length) return c;
+  if (const auto found = cache.find(length); found != cache.end()) return found->second;
+  // Built whole before it enters the cache, so a throw (an allocation) leaves no half-built entry.
+  Chirp c;
   c.length = length;
   c.padded = 1;
   while (c.padded < 2 * length - 1) c.padded *= 2;
   c.chirp.resize(length);
-  const double pi = 3.14159265358979323846;
   for (long long j = 0; j < length; ++j) {
-    const double phase = pi * static_cast<double>((j * j) % (2LL * length)) / length;
+    const double phase = math::kPi * static_cast<double>((j * j) % (2LL * length)) / length;
     c.chirp[j] = std::complex<double>(std::cos(phase), -std::sin(phase));
   }
   std::vector<std::complex<double>> kernel(c.padded, 0.0);
   kernel[0] = std::conj(c.chirp[0]);
   for (int m = 1; m < length; ++m) kernel[m] = kernel[c.padded - m] = std::conj(c.chirp[m]);
   fft.fwd(c.kernel_spectrum, kernel);
-  return c;
+  return cache.emplace(length, std::move(c)).first->second;
 }
 
 }  // namespace sine_transform_detail

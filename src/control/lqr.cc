@@ -267,6 +267,13 @@ LqrGain LqrSchedule::gain(double speed_mps, double flight_path_rad) const {
   return (1.0 - s) * ((1.0 - g) * K(i, j) + g * K(i, j1)) + s * ((1.0 - g) * K(i1, j) + g * K(i1, j1));
 }
 
+bool LqrSchedule::covers(double speed_mps, double flight_path_rad) const {
+  const std::vector<double>& V = grid_.speeds_mps;
+  const std::vector<double>& gamma = grid_.flight_paths_rad;
+  return speed_mps >= V.front() && speed_mps <= V.back() && flight_path_rad >= gamma.front() &&
+         flight_path_rad <= gamma.back();
+}
+
 LqrController::LqrController(const LqrPlant& plant, LqrScheduleGrid grid, LqrWeights weights,
                              std::unique_ptr<LookupRule> lookup)
     : plant_(plant), schedule_(plant, std::move(grid), weights), lookup_(std::move(lookup)) {
@@ -315,6 +322,11 @@ ControllerOutput LqrController::compute(const TrajectorySample& ref, const Contr
   const Vector3d& u_r = ref.p_I[1];
   const double V = u_r.norm();
   const double gamma = V > kLqrFlightPathBelowSpeed_mps ? std::atan2(-u_r.z(), u_r.head<2>().norm()) : 0.0;
+  if (!std::isfinite(V) || !std::isfinite(gamma)) {
+    throw NumericalError("LQR: the reference's speed " + io::number_text(V) + " m/s or flight-path angle " +
+                         io::number_text(gamma) + " rad is not finite");
+  }
+  outside_schedule_ = !schedule_.covers(V, gamma);
   const LqrState x = error_state(ref, in, L);
   const LqrInput du = -schedule_.gain(V, gamma) * x;
   const Matrix3d R_HD = heading_frame(ref.beta_rad[0]).transpose() * L.R_d;

@@ -594,6 +594,8 @@ TEST(StructuredPath, AgreesWithTheDensePathWithinTheSolverTolerance) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_TRUE(a[i].converged() && b[i].converged()) << c.name << " at index " << i;
       EXPECT_EQ(b[i].dense_fallbacks, 0) << c.name << ": GMRES solved every step before the peak";
+      EXPECT_EQ(b[i].krylov_steps, b[i].iterations) << c.name << ": every step before the peak is GMRES's";
+      EXPECT_EQ(a[i].krylov_steps, 0) << c.name << ": the dense path takes no GMRES step";
       const double G_scale = std::max(a[i].G_m.lpNorm<Eigen::Infinity>(), 1e-3);
       EXPECT_LT((a[i].G_m - b[i].G_m).lpNorm<Eigen::Infinity>(), kAgreement * G_scale) << c.name << " " << i;
       EXPECT_NEAR(a[i].CL, b[i].CL, kAgreement * std::max(std::abs(a[i].CL), 1e-3)) << c.name << " " << i;
@@ -644,6 +646,8 @@ TEST(StructuredPath, LinearLawReproducesGlauertsRectangularLiftSlopes) {
       const PlateSolution s = solver.solve(kSmallAngle, Eigen::VectorXd::Zero(n));
       ASSERT_TRUE(s.converged());
       EXPECT_EQ(s.dense_fallbacks, 0);
+      EXPECT_GT(s.krylov_steps, 0) << c.file << " " << n << ": the structured path's own steps";
+      EXPECT_EQ(s.krylov_steps, s.iterations) << c.file << " " << n;
       EXPECT_NEAR(s.CL / kSmallAngle, c.slope_per_rad, kRelativeTolerance * c.slope_per_rad) << c.file << " " << n;
     }
   }

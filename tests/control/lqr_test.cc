@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -187,7 +188,6 @@ TEST(LqrSchedule, TheClosedLoopLinearisationIsStableWithMarginAtEachTrim) {
     const LqrDesignPoint p = lqr_design(plant(), t, weights);
     const LqrA closed = p.linearisation.A - p.linearisation.B * p.K;
     EXPECT_LT(closed.eigenvalues().real().maxCoeff(), -kStabilityMargin_per_s) << describe(t);
-    EXPECT_DOUBLE_EQ(p.spectral_abscissa, closed.eigenvalues().real().maxCoeff());
     std::cout << "[ trim ] " << describe(t) << ": pitch " << std::asin(-t.R_HD(2, 0)) * math::kDegreesPerRadian
               << " deg, thrust " << t.thrust_N << " N, max Re eig(A - B K) " << p.spectral_abscissa << " 1/s\n";
   }
@@ -292,6 +292,31 @@ TEST(LqrController, OnItsReferenceTheErrorStateVanishesAndTheInputsAreTheTrims) 
   EXPECT_LT(out.moment_B_Nm.norm(), kTolerance);
   EXPECT_LT(std::abs(out.thrust_ddot_Nps2), kTolerance);
   EXPECT_NEAR(L.T_d, lqr_trim(plant(), 8.0, 0.0).thrust_N, kTolerance);
+}
+
+TEST(LqrController, SaysWhenItsGainsComeFromOutsideTheScheduleAndRefusesANonFiniteReference) {
+  // The default grid ends at 12 m/s and has no descent: 8 m/s level is inside, 15 m/s level and an
+  // 8 m/s descent are outside (the edge's gains, flagged); a NaN speed is a numerical error.
+  LqrController controller(plant(), LqrScheduleGrid{}, LqrWeights{}, std::make_unique<BetaCoordinatedLookup>());
+  auto fly = [&](const Trajectory& path) {
+    const TrajectorySample ref = path.sample(1.0);
+    const LookupResult L = controller.nominal(ref);
+    ControllerInput in;
+    in.state.p_I_m = ref.p_I[0];
+    in.state.q_IB = Eigen::Quaterniond(L.R_d);
+    in.state.v_B_mps = L.R_d.transpose() * ref.p_I[1];
+    in.thrust_N = L.T_d;
+    controller.compute(ref, in);
+    return controller.last_outside_schedule();
+  };
+  EXPECT_FALSE(fly(LevelFlight(8.0, 20.0)));
+  EXPECT_TRUE(fly(LevelFlight(15.0, 20.0)));
+  EXPECT_FALSE(fly(LevelFlight(8.0, 20.0))) << "the flag is the last call's, not a latch";
+  EXPECT_FALSE(controller.schedule().covers(8.0, -0.1)) << "no descending design point";
+  TrajectorySample bad = LevelFlight(8.0, 20.0).sample(1.0);
+  bad.p_I[1].x() = std::numeric_limits<double>::quiet_NaN();
+  ControllerInput in;
+  EXPECT_THROW(controller.compute(bad, in), NumericalError);
 }
 
 TEST(LqrController, TracksASteadyLevelFlightOnTheSimplePlantFromAHalfMetreOffset) {

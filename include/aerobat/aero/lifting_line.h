@@ -57,9 +57,13 @@ struct PlateSolution {
   double CDi = 0.0;  ///< induced drag coefficient, (1/S) integral c c_l sin(alpha - a_eff) ds
   SolveStatus status = SolveStatus::kMaxIterations;
   int iterations = 0;
-  /// Newton's structured path (newton_solver.h, NewtonPath::kStructured): the steps GMRES did not solve
-  /// to its tolerance, solved by the dense LU instead. Always 0 on the dense path.
+  /// Newton's structured path (newton_solver.h, NewtonPath::kStructured): 1 when GMRES did not solve a
+  /// step of this solve to its tolerance, so that step and the rest were the dense LU's; 0 otherwise,
+  /// and always 0 on the dense path. A solve that turns dense past the section law's peak (some e_i < 0)
+  /// is not counted here: krylov_steps tells how many of its iterations GMRES took.
   int dense_fallbacks = 0;
+  /// Newton's structured path: the accepted iterations whose step GMRES solved (<= iterations).
+  int krylov_steps = 0;
   double residual = 0.0;  ///< solver's residual measure (newton: max |R_i| / mean chord; thesis: r of eq. A.40)
   /// Resolution check (sweep.h): true when the answer changes by more than the tolerance between n and
   /// n/2 stations; false when it does not; only set by the fast sweep.

@@ -15,11 +15,13 @@ enum class NewtonPath {
   /// the structured one above: the default.
   kAuto,
   /// The product form D = diag(1/sin theta) S diag(m) S / (b (n+1)) (O(n^3)) and a dense LU of the
-  /// Newton step's Jacobian (O(n^3)): the arithmetic of every station count the tests and the report use.
+  /// Newton step's Jacobian (O(n^3)): what kAuto takes at every station count the report, the tools and
+  /// the tests use (the tests that force kStructured excepted).
   kDense,
   /// Multhopp's closed-form D (O(n^2)) and the Newton step by GMRES preconditioned in the sine basis
   /// (O(n log n) per iteration); a step GMRES does not solve falls back to the dense LU and is counted
-  /// (PlateSolution::dense_fallbacks).
+  /// (PlateSolution::dense_fallbacks, krylov_steps). The merged lifting line only: the multi-surface
+  /// solver ignores the path and stays dense.
   kStructured,
 };
 

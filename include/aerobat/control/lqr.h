@@ -139,7 +139,11 @@ class LqrSchedule {
  public:
   /// @throws InputError (grid or weights), NumericalError (a trim or a Riccati solve failed).
   LqrSchedule(const LqrPlant& plant, LqrScheduleGrid grid, const LqrWeights& weights);
+  /// K by bilinear interpolation; outside the grid the nearest edge's gains (clamped: see covers()).
   LqrGain gain(double speed_mps, double flight_path_rad) const;
+  /// Whether (speed, flight path) lies inside the grid, where gain() interpolates between design
+  /// points; outside it gain() holds the edge's gains, which no design point vouches for.
+  bool covers(double speed_mps, double flight_path_rad) const;
   const LqrScheduleGrid& grid() const { return grid_; }
   /// points()[i * flight_paths + j]: speed i, flight-path angle j (the hover point repeated for i = 0).
   const std::vector<LqrDesignPoint>& points() const { return points_; }
@@ -168,7 +172,12 @@ class LqrController {
   /// moment_B_Nm and thrust_ddot_Nps2 as BacksteppingController's; lyapunov and lyapunov_rate are 0 (the
   /// LQR makes no Lyapunov statement for the nonlinear loop); w_dot_command_B_radps2 is the angular
   /// acceleration J^-1 (M - w x (J w + h_r)) that the moment gives.
+  /// Outside the schedule's grid (faster than its fastest trim, steeper than its climb, any descent,
+  /// loops) the gains are the grid edge's, and last_outside_schedule() says so for this call.
+  /// @throws NumericalError when the reference's speed or flight-path angle is not finite.
   ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input);
+  /// Whether the last compute() took its gains from outside the schedule's grid (clamped).
+  bool last_outside_schedule() const { return outside_schedule_; }
 
   const LqrSchedule& schedule() const { return schedule_; }
   /// The error state x of the header for this reference and input (as compute forms it).
@@ -180,6 +189,7 @@ class LqrController {
   LqrPlant plant_;
   LqrSchedule schedule_;
   std::unique_ptr<LookupRule> lookup_;
+  bool outside_schedule_ = false;
 };
 
 }  // namespace aerobat::control
