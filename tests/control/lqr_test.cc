@@ -274,6 +274,16 @@ LoopState add(const LoopState& x, const LoopRate& d, double h) {
           x.thrust_rate_Nps + h * d.thrust_ddot_Nps2};
 }
 
+/// The plant on the reference in the look-up's attitude and thrust (at rest in T').
+ControllerInput on_the_reference(const TrajectorySample& ref, const LookupResult& L) {
+  ControllerInput in;
+  in.state.p_I_m = ref.p_I[0];
+  in.state.q_IB = Eigen::Quaterniond(L.R_d);
+  in.state.v_B_mps = L.R_d.transpose() * ref.p_I[1];
+  in.thrust_N = L.T_d;
+  return in;
+}
+
 TEST(LqrController, OnItsReferenceTheErrorStateVanishesAndTheInputsAreTheTrims) {
   // On the 8 m/s level path in the look-up's attitude and thrust, x = 0 (to the look-up's tolerance) and
   // the output is the trim's: no moment (no rate to hold) and no thrust acceleration.
@@ -282,11 +292,7 @@ TEST(LqrController, OnItsReferenceTheErrorStateVanishesAndTheInputsAreTheTrims) 
   LqrController controller(plant(), LqrScheduleGrid{}, LqrWeights{}, std::make_unique<BetaCoordinatedLookup>());
   const TrajectorySample ref = path.sample(3.0);
   const LookupResult L = controller.nominal(ref);
-  ControllerInput in;
-  in.state.p_I_m = ref.p_I[0];
-  in.state.q_IB = Eigen::Quaterniond(L.R_d);
-  in.state.v_B_mps = L.R_d.transpose() * ref.p_I[1];
-  in.thrust_N = L.T_d;
+  const ControllerInput in = on_the_reference(ref, L);
   EXPECT_LT(controller.error_state(ref, in, L).cwiseAbs().maxCoeff(), kTolerance);
   const ControllerOutput out = controller.compute(ref, in);
   EXPECT_LT(out.moment_B_Nm.norm(), kTolerance);
@@ -300,13 +306,7 @@ TEST(LqrController, SaysWhenItsGainsComeFromOutsideTheScheduleAndRefusesANonFini
   LqrController controller(plant(), LqrScheduleGrid{}, LqrWeights{}, std::make_unique<BetaCoordinatedLookup>());
   auto fly = [&](const Trajectory& path) {
     const TrajectorySample ref = path.sample(1.0);
-    const LookupResult L = controller.nominal(ref);
-    ControllerInput in;
-    in.state.p_I_m = ref.p_I[0];
-    in.state.q_IB = Eigen::Quaterniond(L.R_d);
-    in.state.v_B_mps = L.R_d.transpose() * ref.p_I[1];
-    in.thrust_N = L.T_d;
-    controller.compute(ref, in);
+    controller.compute(ref, on_the_reference(ref, controller.nominal(ref)));
     return controller.last_outside_schedule();
   };
   EXPECT_FALSE(fly(LevelFlight(8.0, 20.0)));
