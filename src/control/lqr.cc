@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "aerobat/dynamics/rigid_body.h"
 #include "aerobat/dynamics/state.h"
 #include "aerobat/error.h"
 #include "aerobat/io/checks.h"
@@ -104,7 +105,8 @@ LqrState lqr_error_dynamics(const LqrPlant& plant, const LqrTrim& trim, const Lq
   const Vector3d w = e_w + w_d_in_B;
   const Vector3d F = plant.model.force<double>(v, T);
   const Vector3d M = trim.moment_B_Nm + R_HD.transpose() * u.segment<3>(1);
-  const Vector3d w_dot = J.inverse() * (-w.cross(J * w + plant.rotor.rotor_angular_momentum_B(T)) + M);
+  const Vector3d h_r = plant.rotor.rotor_angular_momentum_B(T);
+  const Vector3d w_dot = dynamics::angular_acceleration_B_radps2<double>(J, J.inverse(), w, &h_r, M);
   LqrState dx;
   dx.segment<3>(ix::kPosition) = -Omega_H.cross(eps) + eps_v;
   dx.segment<3>(ix::kVelocity) = -Omega_H.cross(eps_v) + R_HD * E * F / m + Vector3d(0.0, 0.0, kGravity) -
@@ -340,8 +342,9 @@ ControllerOutput LqrController::compute(const TrajectorySample& ref, const Contr
   out.attitude_error_rad = R_HD.transpose() * x.segment<3>(ix::kAttitude);
   out.acceleration_desired_I_mps2 = ref.p_I[2];
   const Vector3d& w = in.state.w_B_radps;
+  const Vector3d h_r = plant_.rotor.rotor_angular_momentum_B(in.thrust_N);
   out.w_dot_command_B_radps2 =
-      J.inverse() * (out.moment_B_Nm - w.cross(J * w + plant_.rotor.rotor_angular_momentum_B(in.thrust_N)));
+      dynamics::angular_acceleration_B_radps2<double>(J, J.inverse(), w, &h_r, out.moment_B_Nm);
   out.lookup = L;
   return out;
 }
