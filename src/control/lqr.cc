@@ -300,9 +300,9 @@ LookupRequest reference_request(const ForceModel& model, const TrajectorySample&
 
 }  // namespace
 
-LookupResult LqrController::nominal(const TrajectorySample& reference) const {
+LookupResult LqrController::lookup_only(const TrajectorySample& reference, const ControllerInput& input) const {
   std::unique_ptr<LookupRule> rule = lookup_->clone();
-  return rule->lookup(reference_request(plant_.model, reference, Matrix3d::Identity()), plant_.model);
+  return rule->lookup(reference_request(plant_.model, reference, input.state.R_IB()), plant_.model);
 }
 
 LqrState LqrController::error_state(const TrajectorySample& ref, const ControllerInput& in, const LookupResult& L) const {

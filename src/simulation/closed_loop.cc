@@ -97,7 +97,7 @@ const char* to_string(Termination termination) {
   return "unknown";
 }
 
-ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::BacksteppingController& controller,
+ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Controller& controller,
                                  const control::Trajectory& trajectory, Estimator& estimator,
                                  const ClosedLoopOptions& o, const std::function<void(const StepRecord&)>& on_step) {
   o.validate();

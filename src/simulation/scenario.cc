@@ -76,8 +76,12 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
                               yaml::suggest(type, {"helix", "hover_to_hover", "four_point_hover", "waypoints"}));
 }
 
-const std::vector<std::string> kControllerKeys = {
+/// The back-stepping controller's gains (ControllerGains), in the `controller` section.
+const std::vector<std::string> kBacksteppingGainKeys = {
     "position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T", "k_zeta",
+    "angular_acceleration_gain", "moment_feedforward"};
+const std::vector<std::string> kControllerKeys = {
+    "law", "lqr", "position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T", "k_zeta",
     "angular_acceleration_gain", "moment_feedforward", "identity_frame_below_mps"};
 
 /// A scenario's section law (the plant's or the controller's): any but `table`, whose file a scenario
@@ -105,14 +109,49 @@ void read_controller_fit(const yaml::Field& field, Scenario& s) {
   }
 }
 
-void read_gains(const yaml::Field& field, control::ControllerGains& g, bool& moment_feedforward,
-                double& identity_frame_below_mps) {
+/// The LQR's Bryson maxima (control::LqrWeights), `controller.lqr`; the attitude in degrees as the
+/// estimator's noise is.
+void read_lqr_weights(const yaml::Field& field, control::LqrWeights& w) {
+  const yaml::Map m(field, {"position_m", "velocity_mps", "attitude_deg", "rate_radps", "thrust_N", "thrust_rate_Nps",
+                            "thrust_ddot_Nps2", "moment_Nm"});
+  const std::pair<const char*, double*> entries[] = {
+      {"position_m", &w.position_m}, {"velocity_mps", &w.velocity_mps}, {"rate_radps", &w.rate_radps},
+      {"thrust_N", &w.thrust_N}, {"thrust_rate_Nps", &w.thrust_rate_Nps}, {"thrust_ddot_Nps2", &w.thrust_ddot_Nps2},
+      {"moment_Nm", &w.moment_Nm}};
+  for (const auto& [key, target] : entries) {
+    if (const auto f = m.optional(key)) *target = yaml::positive(*f);
+  }
+  if (const auto f = m.optional("attitude_deg")) w.attitude_rad = yaml::positive(*f) * math::kRadiansPerDegree;
+}
+
+/// The `controller` section: the law, then its own parameters (the other law's are refused, so that a
+/// gain never silently does nothing).
+void read_controller(const yaml::Field& field, Scenario& s) {
   const yaml::Map m(field, kControllerKeys);
-  if (const auto f = m.optional("identity_frame_below_mps")) identity_frame_below_mps = yaml::positive(*f);
+  if (const auto f = m.optional("law")) {
+    s.controller_law = yaml::choice<control::ControllerLaw>(*f, control::controller_law_names(), "controller law");
+  }
+  if (const auto f = m.optional("identity_frame_below_mps")) s.identity_frame_below_mps = yaml::positive(*f);
+  if (s.controller_law != control::ControllerLaw::kBackstepping) {
+    for (const std::string& key : kBacksteppingGainKeys) {
+      if (const auto f = m.optional(key)) {
+        f->fail(std::string("is an option of the backstepping controller, not of controller.law ") +
+                control::to_string(s.controller_law));
+      }
+    }
+  }
+  if (const auto f = m.optional("lqr")) {
+    if (s.controller_law != control::ControllerLaw::kLqr) {
+      f->fail(std::string("holds the lqr controller's weights, not those of controller.law ") +
+              control::to_string(s.controller_law));
+    }
+    read_lqr_weights(*f, s.lqr_weights);
+  }
+  control::ControllerGains& g = s.gains;
   if (const auto f = m.optional("moment_feedforward")) {
     const std::string v = yaml::name(*f);
     if (v != "true" && v != "false") f->fail("expected true or false");
-    moment_feedforward = v == "true";
+    s.moment_feedforward = v == "true";
   }
   const std::pair<const char*, double*> entries[] = {
       {"position_frequency_radps", &g.position_frequency_radps}, {"position_damping", &g.position_damping},
@@ -289,7 +328,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   s.trajectory = read_trajectory(m.required("trajectory"));
   s.options.duration_s = s.trajectory->duration_s();
   if (const auto g = m.optional("controller")) {
-    read_gains(*g, s.gains, s.moment_feedforward, s.identity_frame_below_mps);
+    read_controller(*g, s);
     if (s.identity_frame_below_mps > 0.0 && s.lookup != "coordinated") {
       yaml::Map(*g, kControllerKeys).required("identity_frame_below_mps").fail("is an option of the coordinated look-up rule only");
     }
@@ -523,9 +562,22 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
   const control::ForceModel model{constants.simple, planform.air_density_kg_m3, planform.propeller->disc_area_m2(),
                                   planform.mass->mass_kg};
   const double max_thrust_N = planform.propeller->max_thrust_N, dt_s = sc.options.dt_s;
-  control::BacksteppingController controller(model, planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains,
-                                             control::make_lookup_rule(sc.lookup, sc.identity_frame_below_mps));
-  if (sc.moment_feedforward) controller.set_moment_feedforward(aero);
+  std::unique_ptr<control::Controller> controller;
+  std::unique_ptr<control::LookupRule> rule = control::make_lookup_rule(sc.lookup, sc.identity_frame_below_mps);
+  switch (sc.controller_law) {
+    case control::ControllerLaw::kBackstepping: {
+      auto backstepping = std::make_unique<control::BacksteppingController>(
+          model, planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains, std::move(rule));
+      if (sc.moment_feedforward) backstepping->set_moment_feedforward(aero);
+      controller = std::move(backstepping);
+      break;
+    }
+    case control::ControllerLaw::kLqr:
+      controller = std::make_unique<control::LqrController>(
+          control::LqrPlant{model, planform.mass->inertia_B_kg_m2, plant.propeller()}, control::LqrScheduleGrid{},
+          sc.lqr_weights, std::move(rule));
+      break;
+  }
   Estimator estimator(sc.noise);
 
   RunSummary sum;
@@ -544,21 +596,22 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
   options.lost_thrust_N = OutcomeThresholds::get(sum.thresholds.lost_thrust_multiple) * max_thrust_N;
   options.lost_moment_Nm =
       OutcomeThresholds::get(sum.thresholds.lost_moment_multiple) * moment_authority_Nm(planform);
-  double sum2 = 0.0, sum2_after = 0.0, previous_V = std::numeric_limits<double>::infinity();
+  double sum2 = 0.0, sum2_after = 0.0, moment2 = 0.0, thrust_ddot2 = 0.0, previous_V = std::numeric_limits<double>::infinity();
   long n = 0, n_after = 0, step = 0;
   if (log) {
     char provenance[512];
     std::snprintf(provenance, sizeof provenance,
                   "# aerobat simulation log: aircraft=%s; planform_fingerprint=%016llx; plant=%s; lookup=%s; dt_s=%.10g; "
-                  "moment=%s; rate_factor_in_wash=%.6g; rate_factor_out_of_wash=%.6g; lifting_line=%s; slipstream=%s\n",
+                  "moment=%s; rate_factor_in_wash=%.6g; rate_factor_out_of_wash=%.6g; lifting_line=%s; slipstream=%s; "
+                  "controller=%s\n",
                   planform.name.c_str(), static_cast<unsigned long long>(planform.fingerprint()), to_string(sc.plant),
                   sc.lookup.c_str(), sc.options.dt_s, dynamics::to_string(sc.moment), sc.rate_factor_in_wash,
                   sc.rate_factor_out_of_wash, geometry::to_string(plant_lifting_line(sc, planform)),
-                  dynamics::to_string(sc.slipstream));
+                  dynamics::to_string(sc.slipstream), control::to_string(sc.controller_law));
     *log << provenance << log_header();
   }
   const auto start = std::chrono::steady_clock::now();
-  sum.result = run_closed_loop(plant, controller, *sc.trajectory, estimator, options, [&](const StepRecord& r) {
+  sum.result = run_closed_loop(plant, *controller, *sc.trajectory, estimator, options, [&](const StepRecord& r) {
     const double e = (r.state.p_I_m - r.reference.p_I[0]).norm();  // true error (the controller's sees the noise)
     sum2 += e * e;
     ++n;
@@ -579,6 +632,8 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
     sum.peak_angular_rate_radps = std::max(sum.peak_angular_rate_radps, r.state.w_B_radps.norm());
     sum.peak_moment_Nm = std::max(sum.peak_moment_Nm, r.control.moment_B_Nm.norm());
     sum.peak_thrust_N = std::max(sum.peak_thrust_N, r.thrust_N);
+    moment2 += r.control.moment_B_Nm.squaredNorm();
+    thrust_ddot2 += r.control.thrust_ddot_Nps2 * r.control.thrust_ddot_Nps2;
     if (r.thrust_N < 0.0 || r.thrust_N > max_thrust_N) sum.thrust_saturated_s += dt_s;
     if (sc.max_moment_B_Nm && (r.control.moment_B_Nm.array().abs() > sc.max_moment_B_Nm->array()).any()) {
       sum.moment_saturated_s += dt_s;
@@ -596,6 +651,8 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
   sum.real_time_factor =
       static_cast<double>(sum.result.steps) * sc.options.dt_s / std::max(sum.wall_time_s, kMinWallTime_s);
   sum.rms_position_error_m = n ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
+  sum.rms_moment_Nm = n ? std::sqrt(moment2 / static_cast<double>(n)) : 0.0;
+  sum.rms_thrust_ddot_Nps2 = n ? std::sqrt(thrust_ddot2 / static_cast<double>(n)) : 0.0;
   sum.rms_position_error_after_transient_m = n_after ? std::sqrt(sum2_after / static_cast<double>(n_after)) : 0.0;
   // A run that ends before its transient does has no after-transient error: it cannot count as tracked.
   if (n_after == 0) sum.rms_position_error_after_transient_m = std::numeric_limits<double>::infinity();

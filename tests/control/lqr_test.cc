@@ -1,6 +1,6 @@
 // The gain-scheduled LQR (control/lqr.h): its trims, its linearisation against central differences of
 // the nonlinear error dynamics, the closed loop's eigenvalues at every trim, the schedule's
-// interpolation, a hand-solved Riccati gain, and a steady level flight tracked on the simple plant.
+// interpolation and a hand-solved Riccati gain (its closed loop: tests/simulation/controller_law_test.cc).
 #include "aerobat/control/lqr.h"
 
 #include <gtest/gtest.h>
@@ -251,29 +251,6 @@ class LevelFlight final : public Trajectory {
   double speed_, altitude_;
 };
 
-/// The plant's state with thrust as a state (T, T') driven by the controller's T'', as the closed loop
-/// of simulation/closed_loop.h has it.
-struct LoopState {
-  dynamics::RigidBodyState body;
-  double thrust_N = 0.0, thrust_rate_Nps = 0.0;
-};
-struct LoopRate {
-  dynamics::StateDerivative body;
-  double thrust_rate_Nps = 0.0, thrust_ddot_Nps2 = 0.0;
-};
-
-LoopRate loop_rate(const LoopState& x, const ControllerOutput& u) {
-  dynamics::Inputs in;
-  in.thrust_N = x.thrust_N;
-  in.moment_B_Nm = u.moment_B_Nm;
-  return {vehicle().derivative(x.body, in), x.thrust_rate_Nps, u.thrust_ddot_Nps2};
-}
-
-LoopState add(const LoopState& x, const LoopRate& d, double h) {
-  return {dynamics::advance(x.body, d.body, h), x.thrust_N + h * d.thrust_rate_Nps,
-          x.thrust_rate_Nps + h * d.thrust_ddot_Nps2};
-}
-
 /// The plant on the reference in the look-up's attitude and thrust (at rest in T').
 ControllerInput on_the_reference(const TrajectorySample& ref, const LookupResult& L) {
   ControllerInput in;
@@ -317,50 +294,6 @@ TEST(LqrController, SaysWhenItsGainsComeFromOutsideTheScheduleAndRefusesANonFini
   bad.p_I[1].x() = std::numeric_limits<double>::quiet_NaN();
   ControllerInput in;
   EXPECT_THROW(controller.compute(bad, in), NumericalError);
-}
-
-TEST(LqrController, TracksASteadyLevelFlightOnTheSimplePlantFromAHalfMetreOffset) {
-  // 8 m/s north, starting 0.5 m off the path (0.3 m east, 0.4 m low) in the trim's attitude and
-  // thrust. Fixed-step RK4 at 2 ms with the controller sampled once per step (held over the stages), as
-  // the closed loop's sampled mode. Requirements: the error never grows beyond the offset by more than
-  // kOvershoot_m, is below kSettled_m after kSettleTime_s, and the thrust stays within the propeller's
-  // range throughout.
-  constexpr double kSpeed_mps = 8.0, kAltitude_m = 20.0, kDt_s = 2e-3, kDuration_s = 15.0;
-  constexpr double kOffset_m = 0.5, kOvershoot_m = 0.1, kSettleTime_s = 10.0, kSettled_m = 0.02;
-  const LevelFlight path(kSpeed_mps, kAltitude_m);
-  LqrController controller(plant(), LqrScheduleGrid{}, LqrWeights{}, std::make_unique<BetaCoordinatedLookup>());
-  const LookupResult start = controller.nominal(path.sample(0.0));
-  LoopState x;
-  x.body.q_IB = Eigen::Quaterniond(start.R_d);
-  x.body.p_I_m = path.sample(0.0).p_I[0] + Eigen::Vector3d(0.0, 0.3, 0.4);
-  x.body.v_B_mps = start.R_d.transpose() * path.sample(0.0).p_I[1];
-  x.thrust_N = start.T_d;
-  ASSERT_NEAR((x.body.p_I_m - path.sample(0.0).p_I[0]).norm(), kOffset_m, 1e-12);
-  double peak_m = 0.0, settled_peak_m = 0.0, thrust_min_N = x.thrust_N, thrust_max_N = x.thrust_N;
-  const long steps = std::lround(kDuration_s / kDt_s);
-  for (long k = 0; k < steps; ++k) {
-    const double t = static_cast<double>(k) * kDt_s;
-    const ControllerOutput u = controller.compute(path.sample(t), {x.body, x.thrust_N, x.thrust_rate_Nps});
-    const double error_m = u.position_error_I_m.norm();
-    peak_m = std::max(peak_m, error_m);
-    if (k % std::lround(1.0 / kDt_s) == 0) std::cout << "[ level flight ] t = " << t << " s: |e| = " << error_m << " m\n";
-    if (t >= kSettleTime_s) settled_peak_m = std::max(settled_peak_m, error_m);
-    const LoopRate k1 = loop_rate(x, u);
-    const LoopRate k2 = loop_rate(add(x, k1, 0.5 * kDt_s), u);
-    const LoopRate k3 = loop_rate(add(x, k2, 0.5 * kDt_s), u);
-    const LoopRate k4 = loop_rate(add(x, k3, kDt_s), u);
-    x = add(add(add(add(x, k1, kDt_s / 6.0), k2, kDt_s / 3.0), k3, kDt_s / 3.0), k4, kDt_s / 6.0);
-    x.body.q_IB.normalize();
-    thrust_min_N = std::min(thrust_min_N, x.thrust_N);
-    thrust_max_N = std::max(thrust_max_N, x.thrust_N);
-    ASSERT_TRUE(x.body.valid()) << "at " << t << " s";
-  }
-  EXPECT_LT(peak_m, kOffset_m + kOvershoot_m);
-  EXPECT_LT(settled_peak_m, kSettled_m);
-  EXPECT_GT(thrust_min_N, 0.0);
-  EXPECT_LT(thrust_max_N, vehicle().propeller().max_thrust_N());
-  std::cout << "[ level flight ] peak " << peak_m << " m, after " << kSettleTime_s << " s " << settled_peak_m
-            << " m, thrust " << thrust_min_N << " .. " << thrust_max_N << " N\n";
 }
 
 }  // namespace

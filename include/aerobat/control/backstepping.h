@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "aerobat/control/controller.h"
 #include "aerobat/control/lookup.h"
 #include "aerobat/control/trajectory.h"
 #include "aerobat/dynamics/aero_model.h"
@@ -40,26 +41,7 @@ struct ControllerGains {
   void validate() const;
 };
 
-/// What the controller measures (from the estimator) and its own thrust states.
-struct ControllerInput {
-  dynamics::RigidBodyState state;
-  double thrust_N = 0.0;
-  double thrust_rate_Nps = 0.0;
-};
-
-struct ControllerOutput {
-  Eigen::Vector3d moment_B_Nm = Eigen::Vector3d::Zero();
-  double thrust_ddot_Nps2 = 0.0;  ///< the input of the extended thrust dynamics
-  double lyapunov = 0.0;          ///< V of the header
-  double lyapunov_rate = 0.0;     ///< its predicted rate on the exact model (<= 0)
-  Eigen::Vector3d position_error_I_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d attitude_error_rad = Eigen::Vector3d::Zero();  ///< psi
-  Eigen::Vector3d acceleration_desired_I_mps2 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w_dot_command_B_radps2 = Eigen::Vector3d::Zero();
-  LookupResult lookup;
-};
-
-class BacksteppingController {
+class BacksteppingController final : public Controller {
  public:
   /// @param model     the simple model the controller is designed on (constants, density, disc area, mass)
   /// @param inertia   J_B about the CG [kg m^2]; @param rotor  propeller (for J_r w_r of eq. 3.6)
@@ -67,7 +49,10 @@ class BacksteppingController {
                          ControllerGains gains, std::unique_ptr<LookupRule> lookup);
   BacksteppingController(const BacksteppingController& other);
 
-  ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input);
+  ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input) override;
+  std::string name() const override { return "backstepping"; }
+  bool states_lyapunov() const override { return true; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<BacksteppingController>(*this); }
 
   /// Optional: cancel an aerodynamic moment the simple model lacks by feeding forward `moment_model`'s
   /// moment at the measured state (e.g. the finite-section model's). Off by default: the thesis's
@@ -79,7 +64,7 @@ class BacksteppingController {
   const ControllerGains& gains() const { return gains_; }
   const LookupRule& lookup_rule() const { return *lookup_; }
   /// The look-up answer for a state (without touching the controller's warm start), for initial states.
-  LookupResult lookup_only(const TrajectorySample& reference, const ControllerInput& input) const;
+  LookupResult lookup_only(const TrajectorySample& reference, const ControllerInput& input) const override;
 
  private:
   ForceModel model_;

@@ -15,9 +15,10 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "aerobat/control/backstepping.h"
+#include "aerobat/control/controller.h"
 #include "aerobat/control/force_model.h"
 #include "aerobat/control/lookup.h"
 #include "aerobat/control/trajectory.h"
@@ -159,10 +160,10 @@ class LqrSchedule {
 /// the schedule's hover row does not depend on it).
 constexpr double kLqrFlightPathBelowSpeed_mps = 1e-3;
 
-/// The gain-scheduled LQR, with BacksteppingController's compute signature. Feedforward from the
+/// The gain-scheduled LQR, a Controller as the back-stepping one is. Feedforward from the
 /// reference alone: the look-up rule at the reference's own velocity and acceleration gives R_d, T_d
 /// and their derivatives, and M_d = J w_d' + w_d x (J w_d + h_r(T_d)); the feedback is u = -K(V, gamma) x.
-class LqrController {
+class LqrController final : public Controller {
  public:
   /// @param lookup  the feedforward's rule (beta-coordinated defines H in hover; the schedule's trims
   ///                are its answers)
@@ -175,15 +176,21 @@ class LqrController {
   /// Outside the schedule's grid (faster than its fastest trim, steeper than its climb, any descent,
   /// loops) the gains are the grid edge's, and last_outside_schedule() says so for this call.
   /// @throws NumericalError when the reference's speed or flight-path angle is not finite.
-  ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input);
+  ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input) override;
   /// Whether the last compute() took its gains from outside the schedule's grid (clamped).
   bool last_outside_schedule() const { return outside_schedule_; }
 
   const LqrSchedule& schedule() const { return schedule_; }
   /// The error state x of the header for this reference and input (as compute forms it).
   LqrState error_state(const TrajectorySample& reference, const ControllerInput& input, const LookupResult& nominal) const;
-  /// The feedforward's look-up answer at a reference (without touching the warm start).
-  LookupResult nominal(const TrajectorySample& reference) const;
+  /// The feedforward's look-up answer at a reference (without touching the warm start); the input only
+  /// supplies the attitude a coordinated look-up falls back on.
+  LookupResult lookup_only(const TrajectorySample& reference, const ControllerInput& input) const override;
+  /// lookup_only at the identity attitude.
+  LookupResult nominal(const TrajectorySample& reference) const { return lookup_only(reference, ControllerInput{}); }
+  std::string name() const override { return "lqr"; }
+  bool states_lyapunov() const override { return false; }
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<LqrController>(*this); }
 
  private:
   LqrPlant plant_;

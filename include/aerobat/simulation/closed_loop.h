@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "aerobat/control/backstepping.h"
+#include "aerobat/control/controller.h"
 #include "aerobat/dynamics/vehicle.h"
 
 namespace aerobat::simulation {
@@ -99,7 +99,7 @@ struct ClosedLoopResult {
 /// InternalError raised inside the run is a bug and propagates.
 /// @throws InputError if the options are out of range (ClosedLoopOptions::validate: e.g. dt_s not > 0, or
 ///         no step or more than kMaxSteps).
-ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::BacksteppingController& controller,
+ClosedLoopResult run_closed_loop(const dynamics::Vehicle& plant, control::Controller& controller,
                                  const control::Trajectory& trajectory, Estimator& estimator,
                                  const ClosedLoopOptions& options, const std::function<void(const StepRecord&)>& on_step);
 

@@ -10,6 +10,8 @@
 
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/control/backstepping.h"
+#include "aerobat/control/controller.h"
+#include "aerobat/control/lqr.h"
 #include "aerobat/dynamics/propeller.h"
 #include "aerobat/geometry/planform.h"
 #include "aerobat/dynamics/aero_model.h"
@@ -55,7 +57,10 @@ struct Scenario {
   bool controller_refit = false;  ///< controller_fit given: the controller's constants are fitted in memory
   std::string lookup = "beta_coordinated";
   std::shared_ptr<const control::Trajectory> trajectory;
-  control::ControllerGains gains;
+  /// Which controller flies (`controller.law`); each law reads only its own parameters below.
+  control::ControllerLaw controller_law = control::ControllerLaw::kBackstepping;
+  control::ControllerGains gains;   ///< backstepping
+  control::LqrWeights lqr_weights;  ///< lqr: Bryson's maxima (`controller.lqr`), on the default schedule grid
   /// Coordinated look-up only: below this speed the velocity frame is the identity (thesis sec. 5.3); 0: off.
   double identity_frame_below_mps = 0.0;
   /// What the commanded moment means: the thesis's net-moment premise (default) or a moment added to the
@@ -153,12 +158,17 @@ struct RunSummary {
   double peak_angular_acceleration_in_hover_radps2 = 0.0;  ///< where the reference speed is below kHoverSpeed_mps
   double peak_angular_rate_radps = 0.0;
   double peak_moment_Nm = 0.0, peak_thrust_N = 0.0;
+  /// RMS over the run's steps of the commanded moment's norm and of the thrust's second derivative T''
+  /// (the controller's input): the control effort.
+  double rms_moment_Nm = 0.0, rms_thrust_ddot_Nps2 = 0.0;
   /// Time the controller's command lay beyond the actuator's limits: thrust outside [0, max_thrust_N]
   /// of the planform (whether or not the plant saturates it), a moment component beyond the
   /// scenario's max_moment_Nm (only when one is set).
   double thrust_saturated_s = 0.0, moment_saturated_s = 0.0;
   double infeasible_lookup_s = 0.0;  ///< time the look-up rule reported the request infeasible
-  long lyapunov_increases = 0;  ///< steps where V rose by more than kLyapunovIncreaseRelative
+  /// Steps where V rose by more than kLyapunovIncreaseRelative; 0 for a controller that states no
+  /// Lyapunov function (Controller::states_lyapunov: the LQR).
+  long lyapunov_increases = 0;
   long infeasible_steps = 0, fallback_steps = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
