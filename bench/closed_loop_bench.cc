@@ -41,6 +41,7 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/control/backstepping.h"
 #include "aerobat/control/lookup.h"
+#include "aerobat/control/lqr.h"
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/geometry/planform.h"
@@ -309,5 +310,17 @@ void BM_Lookup(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Lookup)->ArgName("rule")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// The gain-scheduled LQR's design for the Nexus (control/lqr.h): the default grid's 13 trims,
+/// linearisations and Riccati solves, as run_scenario builds it for every run of `controller.law: lqr`.
+void BM_LqrSchedule(benchmark::State& state) {
+  const Loop loop(four_point_hover(false));
+  const ctl::LqrPlant design{loop.controller.model(), loop.planform.mass->inertia_B_kg_m2, loop.plant.propeller()};
+  for (auto _ : state) {
+    const ctl::LqrSchedule schedule(design, ctl::LqrScheduleGrid{}, ctl::LqrWeights{});
+    benchmark::DoNotOptimize(schedule.points().data());
+  }
+}
+BENCHMARK(BM_LqrSchedule)->Unit(benchmark::kMillisecond);
 
 }  // namespace

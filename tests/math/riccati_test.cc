@@ -78,6 +78,26 @@ TEST(Riccati, RandomStabilisableSystemsLeaveAResidualBelowToleranceAndAHurwitzCl
   }
 }
 
+TEST(Lyapunov, RecoversAKnownSolutionOfRandomHurwitzSystemsWithComplexEigenvalues) {
+  // X0 symmetric, C = -(A^T X0 + X0 A) with A Hurwitz (a random matrix shifted left of its spectral
+  // abscissa; random matrices have complex pairs, which the complex Schur form must carry): the solver
+  // returns X0 to rounding times the operator's condition, far below kLyapunovTolerance.
+  constexpr double kLyapunovTolerance = 1e-10;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (const int n : {1, 2, 5, 14}) {
+    Eigen::MatrixXd A(n, n), X0(n, n);
+    for (int i = 0; i < n * n; ++i) A.data()[i] = normal(rng);
+    for (int i = 0; i < n * n; ++i) X0.data()[i] = normal(rng);
+    X0 = 0.5 * (X0 + X0.transpose()).eval();
+    const double abscissa = A.eigenvalues().real().maxCoeff();
+    A -= (abscissa + 0.5) * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd C = -(A.transpose() * X0 + X0 * A);
+    const Eigen::MatrixXd X = detail::solve_lyapunov(A, C);
+    EXPECT_LT((X - X0).norm(), kLyapunovTolerance * X0.norm()) << "n = " << n;
+  }
+}
+
 TEST(Riccati, ReportsAnUnstabilisableSystemInsteadOfReturningAnotherRoot) {
   // x1' = x1 with no input reaching it: no feedback stabilises it, so no stabilising P exists.
   Eigen::MatrixXd A(2, 2), B(2, 1);

@@ -18,7 +18,7 @@
 //  2. Newton's method on the Riccati equation itself (Kleinman's iteration, in its correction form):
 //     with A_c = A - G P, solve A_c^T dP + dP A_c = -Res(P) and set P += dP. From the sign function's P it
 //     converges quadratically and removes the sign iteration's rounding, which grows with H's condition.
-//     The Lyapunov equation is solved as its n^2 x n^2 Kronecker system (dense LU), fine for n <~ 30.
+//     The Lyapunov equation is solved by Bartels and Stewart's method on the complex Schur form, O(n^3).
 //  3. Acceptance: P finite, the relative residual below kRiccatiResidualTolerance, and A - G P Hurwitz
 //     (every eigenvalue's real part below -kRiccatiHurwitzFloor times 1 + ||A - G P||): the stabilising
 //     solution, which is the one the LQR needs. A system that is not stabilisable (or an unstable mode
@@ -28,6 +28,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 namespace aerobat::math {
@@ -65,7 +66,7 @@ constexpr int kRiccatiSignMaxIterations = 100;
 constexpr int kRiccatiNewtonMaxIterations = 20;
 /// The accepted relative residual ||Res||_F / (||Q||_F + 2 ||A^T P||_F + ||P G P||_F): the size of the
 /// equation's terms, so the tolerance does not depend on the units of the state. A few hundred eps
-/// times the Kronecker system's condition at the Nexus's 14 states; 1e-9 leaves a margin.
+/// times the Lyapunov operator's condition at the Nexus's 14 states; 1e-9 leaves a margin.
 constexpr double kRiccatiResidualTolerance = 1e-9;
 /// A - G P is Hurwitz when max Re(lambda) < -kRiccatiHurwitzFloor (1 + ||A - G P||_F): an eigenvalue
 /// closer to the imaginary axis than rounding can resolve is not counted as stable.
@@ -93,21 +94,29 @@ inline double riccati_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   return scale > 0.0 ? residual->norm() / scale : residual->norm();
 }
 
-/// X solving Ac^T X + X Ac = -C (C symmetric), by the Kronecker system (I (x) Ac^T + Ac^T (x) I) vec X = -vec C.
+/// X solving Ac^T X + X Ac = -C (C symmetric), by Bartels and Stewart's method on the complex Schur form
+/// Ac = U T U^* (T upper triangular): with Y = U^* X U and C' = U^* C U the equation is
+/// T^* Y + Y T = -C', whose entries follow in row-major order,
+///   (conj(T_ii) + T_jj) Y_ij = -C'_ij - sum_{k<i} conj(T_ki) Y_kj - sum_{k<j} Y_ik T_kj,
+/// O(n^3) (the n^2 x n^2 Kronecker system it replaces cost O(n^6)). conj(l_i) + l_j vanishes only for
+/// eigenvalues mirrored across the imaginary axis, never for a Hurwitz Ac; the division then gives a
+/// non-finite X, which the caller's finiteness check rejects.
 inline Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& C) {
   const Eigen::Index n = Ac.rows();
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n * n, n * n);
-  const Eigen::MatrixXd At = Ac.transpose();
-  // vec(Ac^T X) = (I (x) Ac^T) vec X, vec(X Ac) = (Ac^T (x) I) vec X, column-major vec.
-  for (Eigen::Index j = 0; j < n; ++j) {
-    L.block(j * n, j * n, n, n) += At;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      if (Ac(k, j) != 0.0) L.block(j * n, k * n, n, n).diagonal().array() += Ac(k, j);
+  const Eigen::ComplexSchur<Eigen::MatrixXd> schur(Ac);
+  const Eigen::MatrixXcd& T = schur.matrixT();
+  const Eigen::MatrixXcd& U = schur.matrixU();
+  const Eigen::MatrixXcd Cp = U.adjoint() * C * U;
+  Eigen::MatrixXcd Y(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      std::complex<double> rhs = -Cp(i, j);
+      for (Eigen::Index k = 0; k < i; ++k) rhs -= std::conj(T(k, i)) * Y(k, j);
+      for (Eigen::Index k = 0; k < j; ++k) rhs -= Y(i, k) * T(k, j);
+      Y(i, j) = rhs / (std::conj(T(i, i)) + T(j, j));
     }
   }
-  const Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(C.data(), n * n);
-  const Eigen::VectorXd x = L.partialPivLu().solve(rhs);
-  Eigen::MatrixXd X = Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
+  const Eigen::MatrixXd X = (U * Y * U.adjoint()).real();
   return 0.5 * (X + X.transpose());
 }
 
