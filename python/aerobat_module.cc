@@ -17,6 +17,8 @@
 #include "aerobat/aero/coefficients.h"
 #include "aerobat/aero/fit.h"
 #include "aerobat/aero/sweep.h"
+#include "aerobat/control/controller.h"
+#include "aerobat/control/lookup.h"
 #include "aerobat/io/range.h"
 #include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/balance.h"
@@ -249,10 +251,9 @@ dynamics::Wrench finite_section_wrench(const geometry::Planform& planform, const
 py::dict simulate(const std::string& scenario_path, const std::string& plant, const std::string& lookup) {
   simulation::Scenario scenario = simulation::load_scenario(scenario_path);
   if (!lookup.empty()) {
-    if (lookup != "coordinated" && lookup != "beta_coordinated") {
-      throw InputError("", 0, "lookup", "must be coordinated or beta_coordinated", lookup);
-    }
-    scenario.lookup = lookup;
+    io::NameTable<std::string> rules;  // the rules' one list (control/lookup.h), as the scenario reader takes it
+    for (const std::string& rule : control::lookup_rule_names()) rules.push_back({rule, rule});
+    scenario.lookup = io::parse_name(rules, lookup, "lookup", "look-up rule");
   }
   if (!plant.empty()) scenario.plant = simulation::parse_plant(plant, "plant");
   std::ostringstream log;
@@ -305,6 +306,9 @@ py::dict simulate(const std::string& scenario_path, const std::string& plant, co
   d["peak_angular_acceleration_radps2"] = s.peak_angular_acceleration_radps2;
   d["peak_moment_Nm"] = s.peak_moment_Nm;
   d["peak_thrust_N"] = s.peak_thrust_N;
+  d["rms_moment_Nm"] = s.rms_moment_Nm;
+  d["rms_thrust_ddot_Nps2"] = s.rms_thrust_ddot_Nps2;
+  d["controller"] = control::to_string(scenario.controller_law);
   return d;
 }
 

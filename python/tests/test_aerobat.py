@@ -107,6 +107,13 @@ def test_a_simulation_returns_its_log_as_arrays_like_the_cli_log(root, cli, tmp_
     for j, name in enumerate(header):  # the same run, the same printed digits, parsed alike
         np.testing.assert_array_equal(run["log"][name], table[:, j], err_msg=name)
     assert np.all(np.diff(run["log"]["t_s"]) > 0.0)
+    assert run["controller"] == "backstepping" and run["provenance"].endswith("controller=backstepping")
+
+
+def test_a_simulations_lookup_rule_is_one_of_the_librarys_rules(root):
+    scenario = str(root / "data" / "scenarios" / "hover_to_hover_beta.yaml")
+    with pytest.raises(aerobat.InputError, match=r"lookup: unknown look-up rule \(known: coordinated, beta_coordinated"):
+        aerobat.simulate(scenario, lookup="coordinatd")
 
 
 def test_bad_input_raises_input_error_with_the_cli_message(root, cli, tmp_path):

@@ -191,6 +191,7 @@ CompareRow run_compare_case(const CompareCase& c, const ModelCache& models, int 
   row.summary = run_scenario(sc, m, {}, log);
   row.scenario = sc.name;
   row.trajectory = sc.trajectory->name();
+  row.controller = control::to_string(sc.controller_law);
   row.lookup = sc.lookup;
   row.plant = to_string(sc.plant);
   row.moment = dynamics::to_string(sc.moment);
@@ -298,6 +299,10 @@ const NumberColumn kNumberColumns[] = {
      [](CompareRow& r, double v) { r.summary.peak_moment_Nm = v; }},
     {"peak_thrust_N", false, true, [](const CompareRow& r) { return r.summary.peak_thrust_N; },
      [](CompareRow& r, double v) { r.summary.peak_thrust_N = v; }},
+    {"rms_moment_Nm", false, true, [](const CompareRow& r) { return r.summary.rms_moment_Nm; },
+     [](CompareRow& r, double v) { r.summary.rms_moment_Nm = v; }},
+    {"rms_thrust_ddot_Nps2", false, true, [](const CompareRow& r) { return r.summary.rms_thrust_ddot_Nps2; },
+     [](CompareRow& r, double v) { r.summary.rms_thrust_ddot_Nps2 = v; }},
     {"thrust_saturated_s", false, true, [](const CompareRow& r) { return r.summary.thrust_saturated_s; },
      [](CompareRow& r, double v) { r.summary.thrust_saturated_s = v; }},
     {"moment_saturated_s", false, true, [](const CompareRow& r) { return r.summary.moment_saturated_s; },
@@ -311,11 +316,11 @@ const NumberColumn kNumberColumns[] = {
 };
 
 /// The text columns before the numbers; the outcome and the reason (quoted) come after them.
-const char* const kNameColumns[] = {"scenario", "trajectory", "planform", "lookup", "plant", "lifting_line",
-                                    "slipstream", "moment", "option", "tag"};
+const char* const kNameColumns[] = {"scenario", "trajectory", "planform", "controller", "lookup", "plant",
+                                    "lifting_line", "slipstream", "moment", "option", "tag"};
 constexpr int kNameColumnCount = sizeof kNameColumns / sizeof kNameColumns[0];
 const std::string& name_field(const CompareRow& r, int i) {
-  const std::string* fields[] = {&r.scenario, &r.trajectory, &r.planform,   &r.lookup, &r.plant,
+  const std::string* fields[] = {&r.scenario, &r.trajectory, &r.planform,   &r.controller, &r.lookup, &r.plant,
                                  &r.lifting_line, &r.slipstream, &r.moment, &r.option, &r.tag};
   return *fields[i];
 }
@@ -379,15 +384,15 @@ std::vector<CompareRow> read_comparison_csv(const std::string& path) {
 
 std::string comparison_markdown(const std::vector<CompareRow>& rows) {
   std::ostringstream os;
-  os << "| scenario | planform | look-up | plant | lifting line / slipstream | moment | option | case | RMS position "
+  os << "| scenario | planform | controller | look-up | plant | lifting line / slipstream | moment | option | case | RMS position "
         "error (m) | max position error (m) | "
         "RMS after transient (m) | max attitude error after transient (deg) | peak rate (rad/s) | peak angular "
         "acceleration (rad/s^2) | peak moment (N m) | peak thrust (N) | thrust / moment saturated (s) | infeasible "
         "look-up (s) | outcome |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CompareRow& r : rows) {
     const RunSummary& s = r.summary;
-    os << "| " << r.scenario << " | " << r.planform << " | " << r.lookup << " | " << r.plant << " | " << r.lifting_line
+    os << "| " << r.scenario << " | " << r.planform << " | " << r.controller << " | " << r.lookup << " | " << r.plant << " | " << r.lifting_line
        << " / " << r.slipstream << " | " << r.moment << " | " << r.option << " | " << (r.tag.empty() ? "-" : r.tag) << " | ";
     if (!s.result.completed()) {
       // Lost or diverged: the class and the time say what happened; the peaks are not numbers to compare.

@@ -61,7 +61,8 @@ TEST(Compare, ASmallComparisonFillsEveryColumnOfEveryRow) {
   for (const char* column : {"rms_position_error_m", "max_position_error_m", "max_attitude_error_deg",
                              "peak_angular_rate_radps", "peak_angular_acceleration_radps2", "peak_moment_Nm",
                              "peak_thrust_N", "thrust_saturated_s", "moment_saturated_s", "infeasible_lookup_s",
-                             "moment", "outcome", "stopped_at_s", "stop_reason"}) {
+                             "rms_moment_Nm", "rms_thrust_ddot_Nps2", "controller", "moment", "outcome",
+                             "stopped_at_s", "stop_reason"}) {
     EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
   }
   int data_rows = 0;
@@ -80,13 +81,17 @@ TEST(Compare, ASmallComparisonFillsEveryColumnOfEveryRow) {
 }
 
 TEST_F(CampaignFiles, MetricsReadBackWriteTheSameTable) {
-  const auto cases = expand_comparison({short_hover(), short_hover("k_psi: 0.001")}, {}, {PlantKind::kSimple}, {},
-                                       {CompareOption::kNominal, CompareOption::kSaturation}, {});
+  const auto cases = expand_comparison({short_hover(), short_hover("k_psi: 0.001"), short_hover("law: lqr")}, {},
+                                       {PlantKind::kSimple}, {}, {CompareOption::kNominal, CompareOption::kSaturation}, {});
   const std::string csv = comparison_csv(run_comparison(cases, 2));
   io::write_file_atomically(path("metrics.csv"), csv);
   const std::vector<CompareRow> back = read_comparison_csv(path("metrics.csv"));
-  ASSERT_EQ(back.size(), 4u);
+  ASSERT_EQ(back.size(), 6u);
   EXPECT_FALSE(back[2].summary.result.completed()) << "the unstable gain set's row";
+  EXPECT_EQ(back[0].controller, "backstepping");
+  EXPECT_EQ(back[4].controller, "lqr");
+  EXPECT_TRUE(back[4].summary.result.completed()) << back[4].summary.result.reason;
+  EXPECT_GT(back[4].summary.rms_moment_Nm, 0.0);
   EXPECT_EQ(comparison_csv(back), csv);
 }
 

@@ -1,5 +1,6 @@
 // The model-fidelity comparison: every requested scenario x look-up rule x plant x moment premise x
-// option, always flown by the controller designed on the simple model, summarised in one metrics table.
+// option, always flown by the scenario's controller (either law) designed on the simple model,
+// summarised in one metrics table.
 // The fidelity campaigns (fidelity.h) fly their runs through the same cases and the same table.
 #pragma once
 
@@ -85,6 +86,7 @@ std::string comparison_label(const std::string& scenario, const std::string& loo
 
 struct CompareRow {
   std::string scenario, trajectory, lookup, plant, moment, option, tag;
+  std::string controller;  ///< the control law that flew (control::controller_law_names())
   std::string lifting_line, slipstream;  ///< the plant's model options (scenario.h), as their names
   double duration_s = 0.0, dt_s = 0.0, transient_s = 0.0;
   double rate_factor_in_wash = 1.0, rate_factor_out_of_wash = 1.0;
