@@ -168,6 +168,7 @@ struct ReportArgs {
   std::string compare, montecarlo;  ///< closed-loop inputs ("" = section left out)
   std::string fidelity;             ///< fidelity campaigns' directory ("" = sections left out)
   std::string section_laws;         ///< the section-law study's compare directory ("" = section left out)
+  std::string answers;              ///< the open questions' runs (report/answers_section.h; "" = section left out)
   std::string planforms_dir;        ///< known-answer planforms ("" = the planform's directory)
   std::vector<std::string> balance;  ///< planforms of the balance section (none = section left out)
   double alpha_step_deg = 1.0;

@@ -14,6 +14,7 @@
 #include "aerobat/io/files.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/report/aero_sections.h"
+#include "aerobat/report/answers_section.h"
 #include "aerobat/report/balance_section.h"
 #include "aerobat/report/closed_loop_sections.h"
 #include "aerobat/report/fidelity_sections.h"
@@ -68,6 +69,7 @@ std::string regeneration_commands(const ReportArgs& a, const std::string& output
   if (!a.montecarlo.empty()) os << " --montecarlo " << shell_word(display_path(a.montecarlo));
   if (!a.fidelity.empty()) os << " --fidelity " << shell_word(display_path(a.fidelity));
   if (!a.section_laws.empty()) os << " --section-laws " << shell_word(display_path(a.section_laws));
+  if (!a.answers.empty()) os << " --answers " << shell_word(display_path(a.answers));
   if (!a.planforms_dir.empty()) os << " --planforms-dir " << shell_word(display_path(a.planforms_dir));
   for (const std::string& b : a.balance) os << " --balance " << shell_word(display_path(b));
   if (a.alpha_step_deg != 1.0) os << " --alpha-step-deg " << report::format_number(a.alpha_step_deg);
@@ -127,6 +129,9 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
   cmd->add_option("--fidelity", a.fidelity,
                   "directory of the fidelity campaigns (critical_<aircraft>/, map/, gains/; tools/pipeline.sh): eps*, "
                   "outcome maps, gain scans");
+  cmd->add_option("--answers", a.answers,
+                  "directory of the open questions' runs (lookups/, controllers/<law>/, montecarlo/; docs/report.md): "
+                  "their section");
   cmd->add_option("--section-laws", a.section_laws,
                   "output directory of tools/section_law_study.sh (metrics.csv): the section laws in closed loop");
   cmd->add_option("--planforms-dir", a.planforms_dir,
@@ -157,7 +162,8 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
   const std::string output = a.output.empty() ? "reports/" + name : a.output;
   const std::string planforms_dir = known_answer_planforms_dir(a);
   io::check_output_directory(output, "--output",
-                             {a.planform, a.coefficients, a.forces, a.compare, a.montecarlo, a.section_laws, planforms_dir});
+                             {a.planform, a.coefficients, a.forces, a.compare, a.montecarlo, a.section_laws, a.answers,
+                              planforms_dir});
 
   // The closed-loop inputs are read before anything is written: a bad one leaves no trace.
   report::ClosedLoopInputs closed_loop;
@@ -167,6 +173,7 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
   const report::ClosedLoopResults closed_loop_results = report::read_closed_loop_results(closed_loop);
   const report::FidelityResults fidelity = report::read_fidelity_results(a.fidelity);
   const std::vector<simulation::CompareRow> section_law_runs = report::read_section_law_study(a.section_laws);
+  const report::AnswersResults answers = report::read_answers(a.answers);
   // The balance planforms too: loaded, fitted and balanced before anything is written.
   std::vector<report::BalanceEntry> balance;
   for (const std::string& path : a.balance) {
@@ -202,6 +209,7 @@ int run_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
   if (!a.forces.empty()) report::add_fidelity_map_section(a.forces, display_path(a.forces), writer);
   report::add_closed_loop_sections(closed_loop_results, writer);
   report::add_fidelity_sections(fidelity, balance, writer);
+  report::add_answers_section(answers, writer);
   writer.commit();
 
   int figures = 0;

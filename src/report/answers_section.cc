@@ -1,0 +1,264 @@
+// The answers to the thesis's open questions (report/answers_section.h).
+#include "aerobat/report/answers_section.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <tuple>
+
+#include "aerobat/error.h"
+#include "aerobat/simulation/scenario.h"
+
+namespace aerobat::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The runs one row compares against each other: the same scenario, plant, premise, option and case.
+using Group = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+Group group_of(const simulation::CompareRow& r) { return {r.scenario, r.plant, r.moment, r.option, r.tag}; }
+
+std::string group_text(const Group& g) {
+  std::string text = std::get<0>(g) + " (" + std::get<1>(g) + ", " + std::get<2>(g) + ", " + std::get<3>(g);
+  if (!std::get<4>(g).empty()) text += ", " + std::get<4>(g);
+  return text + ")";
+}
+
+bool tracked(const simulation::CompareRow& r) { return r.summary.outcome == simulation::Outcome::kTracked; }
+
+/// The rows of `rows` by group, in the order their groups first appear.
+std::vector<std::pair<Group, std::vector<const simulation::CompareRow*>>> grouped(
+    const std::vector<simulation::CompareRow>& rows) {
+  std::vector<std::pair<Group, std::vector<const simulation::CompareRow*>>> out;
+  for (const simulation::CompareRow& r : rows) {
+    const Group g = group_of(r);
+    auto at = std::find_if(out.begin(), out.end(), [&](const auto& entry) { return entry.first == g; });
+    if (at == out.end()) {
+      out.push_back({g, {}});
+      at = out.end() - 1;
+    }
+    at->second.push_back(&r);
+  }
+  return out;
+}
+
+/// The measured cells of a row: its numbers when it was flown to the end, "-" otherwise (a lost or
+/// diverged run's peaks are not numbers to compare).
+std::vector<Cell> measured(const simulation::CompareRow& r, const std::vector<double (*)(const simulation::RunSummary&)>& get) {
+  std::vector<Cell> cells;
+  for (const auto& g : get) {
+    if (r.summary.result.completed()) {
+      cells.emplace_back(g(r.summary));
+    } else {
+      cells.emplace_back("-");
+    }
+  }
+  return cells;
+}
+
+double rms_error(const simulation::RunSummary& s) { return s.rms_position_error_m; }
+double rms_error_after(const simulation::RunSummary& s) { return s.rms_position_error_after_transient_m; }
+double peak_moment(const simulation::RunSummary& s) { return s.peak_moment_Nm; }
+double rms_moment(const simulation::RunSummary& s) { return s.rms_moment_Nm; }
+double rms_thrust_ddot(const simulation::RunSummary& s) { return s.rms_thrust_ddot_Nps2; }
+double hover_acceleration(const simulation::RunSummary& s) { return s.peak_angular_acceleration_in_hover_radps2; }
+double infeasible(const simulation::RunSummary& s) { return s.infeasible_lookup_s; }
+
+/// "a 3, b 1": how often each name was the best, in the order of `names`.
+std::string tally(const std::vector<std::string>& names, const std::map<std::string, int>& counts) {
+  std::string text;
+  for (const std::string& n : names) {
+    const auto found = counts.find(n);
+    text += (text.empty() ? "" : ", ") + n + " " + std::to_string(found == counts.end() ? 0 : found->second);
+  }
+  return text;
+}
+
+std::vector<std::string> names_in_order(const std::vector<simulation::CompareRow>& rows,
+                                        const std::string simulation::CompareRow::*field) {
+  std::vector<std::string> names;
+  for (const simulation::CompareRow& r : rows) {
+    if (std::find(names.begin(), names.end(), r.*field) == names.end()) names.push_back(r.*field);
+  }
+  return names;
+}
+
+/// For each group whose runs were all tracked, the name (`field`) of the run with the least `metric`;
+/// returns the tally sentence's counts and the number of such groups.
+std::pair<std::map<std::string, int>, int> best_counts(const std::vector<simulation::CompareRow>& rows,
+                                                        const std::string simulation::CompareRow::*field,
+                                                        double (*metric)(const simulation::RunSummary&)) {
+  std::map<std::string, int> counts;
+  int groups = 0;
+  for (const auto& [group, members] : grouped(rows)) {
+    if (members.size() < 2 || !std::all_of(members.begin(), members.end(), [](auto* r) { return tracked(*r); })) continue;
+    ++groups;
+    const simulation::CompareRow* best = *std::min_element(
+        members.begin(), members.end(), [&](auto* a, auto* b) { return metric(a->summary) < metric(b->summary); });
+    ++counts[best->*field];
+  }
+  return {counts, groups};
+}
+
+/// The groups in which some run of `field` name was not tracked: "name: outcome in group".
+std::string untracked_text(const std::vector<simulation::CompareRow>& rows, const std::string simulation::CompareRow::*field) {
+  std::string text;
+  for (const simulation::CompareRow& r : rows) {
+    if (tracked(r)) continue;
+    text += (text.empty() ? "" : "; ") + r.*field + " " + simulation::outcome_text(r.summary) + " in " +
+            group_text(group_of(r));
+  }
+  return text.empty() ? "none" : text;
+}
+
+void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportWriter& writer) {
+  writer.heading(3, "Other look-up rules (thesis sec. 8.2, first question)");
+  CsvTable table({"scenario", "plant", "moment", "option", "lookup", "outcome", "rms_position_error_m",
+                  "peak_moment_Nm", "peak_angular_acceleration_in_hover_radps2", "infeasible_lookup_s"});
+  for (const simulation::CompareRow& r : rows) {
+    std::vector<Cell> row = {r.scenario, r.plant, r.moment, r.option, r.lookup, simulation::to_string(r.summary.outcome)};
+    const std::vector<Cell> m = measured(r, {rms_error, peak_moment, hover_acceleration, infeasible});
+    row.insert(row.end(), m.begin(), m.end());
+    table.add_row(row);
+  }
+  const std::vector<std::string> rules = names_in_order(rows, &simulation::CompareRow::lookup);
+  const auto [hover_best, hover_groups] = best_counts(rows, &simulation::CompareRow::lookup, hover_acceleration);
+  const auto [moment_best, moment_groups] = best_counts(rows, &simulation::CompareRow::lookup, peak_moment);
+  const auto [error_best, error_groups] = best_counts(rows, &simulation::CompareRow::lookup, rms_error);
+  writer.paragraph(
+      "Every look-up rule flown on the same trajectories, plants and options (docs/control.md: `coordinated` "
+      "and `beta_coordinated` are the thesis's, `closest` and `blended` the orientation nearest a reference "
+      "subject to the force balance, solved with NLopt). Of the " + std::to_string(hover_groups) +
+      " groups (scenario, plant, premise, option) in which every rule tracked, the lowest peak angular "
+      "acceleration in hover came from: " + tally(rules, hover_best) + "; the lowest peak moment (of " +
+      std::to_string(moment_groups) + "): " + tally(rules, moment_best) + "; the lowest RMS position error (of " +
+      std::to_string(error_groups) + "): " + tally(rules, error_best) + ". Runs not tracked: " +
+      untracked_text(rows, &simulation::CompareRow::lookup) +
+      ". These hold for the scenarios, plants and options of the table only.");
+  writer.table({"answers_lookups", "The look-up rules on the same trajectories",
+                "Errors of the true state over the whole run; '-' for a run that was lost or diverged (its class "
+                "says when). Hover: where the reference speed is below 1e-6 m/s.",
+                table});
+}
+
+void add_controller_answers(const std::vector<simulation::CompareRow>& rows, ReportWriter& writer) {
+  writer.heading(3, "Back-stepping against gain-scheduled LQR, tuned alike (thesis sec. 8.2, second question)");
+  CsvTable table({"scenario", "plant", "moment", "option", "controller", "outcome", "rms_position_error_m",
+                  "rms_position_error_after_transient_m", "peak_moment_Nm", "rms_moment_Nm", "rms_thrust_ddot_Nps2"});
+  for (const simulation::CompareRow& r : rows) {
+    std::vector<Cell> row = {r.scenario, r.plant, r.moment, r.option, r.controller, simulation::to_string(r.summary.outcome)};
+    const std::vector<Cell> m = measured(r, {rms_error, rms_error_after, peak_moment, rms_moment, rms_thrust_ddot});
+    row.insert(row.end(), m.begin(), m.end());
+    table.add_row(row);
+  }
+  const std::vector<std::string> laws = names_in_order(rows, &simulation::CompareRow::controller);
+  const auto [error_best, error_groups] = best_counts(rows, &simulation::CompareRow::controller, rms_error);
+  const auto [moment_best, moment_groups] = best_counts(rows, &simulation::CompareRow::controller, peak_moment);
+  const auto [effort_best, effort_groups] = best_counts(rows, &simulation::CompareRow::controller, rms_moment);
+  std::map<std::string, int> tracked_runs, runs;
+  for (const simulation::CompareRow& r : rows) {
+    ++runs[r.controller];
+    if (tracked(r)) ++tracked_runs[r.controller];
+  }
+  std::string flown;
+  for (const std::string& law : laws) {
+    flown += (flown.empty() ? "" : ", ") + law + " " + std::to_string(tracked_runs[law]) + " of " + std::to_string(runs[law]);
+  }
+  writer.paragraph(
+      "Each controller flown with the gains its own tuning found (`aerobat tune`, the same cost and the same "
+      "training scenarios for both; docs/tuning.md) on scenarios the tuning did not see. Tracked: " + flown +
+      ". Of the " + std::to_string(error_groups) + " groups in which both tracked, the lower RMS position error "
+      "came from: " + tally(laws, error_best) + "; the lower peak moment (of " + std::to_string(moment_groups) +
+      "): " + tally(laws, moment_best) + "; the lower RMS moment (of " + std::to_string(effort_groups) +
+      "): " + tally(laws, effort_best) + ". Runs not tracked: " +
+      untracked_text(rows, &simulation::CompareRow::controller) +
+      ". The LQR states no Lyapunov function for the nonlinear loop; the back-stepping controller's holds "
+      "on the simple model only (docs/control.md), so its finite-section rows are as empirical as the LQR's.");
+  writer.table({"answers_controllers", "Back-stepping and LQR on the held-out scenarios",
+                "Errors of the true state; RMS moment and RMS T'' are the control effort the tuning cost weighs. "
+                "'-' for a run that was lost or diverged.",
+                table});
+}
+
+void add_campaign_answers(const std::vector<CampaignResults>& campaigns, ReportWriter& writer) {
+  writer.heading(3, "Monte Carlo success and the domain of attraction, per controller");
+  CsvTable overall({"controller", "scenario", "runs", "successes", "diverged", "success_rate", "wilson_lower", "wilson_upper"});
+  CsvTable bins({"controller", "combined_error_lower", "combined_error_upper", "runs", "successes", "success_rate",
+                 "wilson_lower", "wilson_upper"});
+  std::string text;
+  for (const CampaignResults& c : campaigns) {
+    const simulation::MonteCarloSummary& s = c.summary;
+    overall.add_row({c.name, c.scenario, static_cast<long>(s.runs), static_cast<long>(s.successes),
+                     static_cast<long>(s.diverged), s.rate, s.wilson_lower, s.wilson_upper});
+    for (const simulation::SuccessBin& b : s.by_combined) {
+      bins.add_row({c.name, b.lower, b.upper, static_cast<long>(b.runs), static_cast<long>(b.successes), b.rate,
+                    b.wilson_lower, b.wilson_upper});
+    }
+    const simulation::SuccessBin* edge = s.by_combined.empty() ? nullptr : &s.by_combined.back();
+    text += (text.empty() ? "" : "; ") + c.name + ": " + format_number(100 * s.rate) + " % of " +
+            std::to_string(s.runs) + " runs (95 % interval " + format_number(100 * s.wilson_lower) + "-" +
+            format_number(100 * s.wilson_upper) + " %)";
+    if (edge) text += ", " + format_number(100 * edge->rate) + " % in the outermost bin of initial error";
+  }
+  writer.paragraph("The same campaign (scenario, random initial errors, plant-parameter errors and estimator noise, "
+                   "seeded alike) flown by each controller with its tuned gains. Success: " + text +
+                   ". 'combined' bins the largest of the position, velocity and attitude errors as a fraction of "
+                   "its maximum: the success rate against it is the estimate of each controller's domain of "
+                   "attraction within the campaign's range, and says nothing beyond it.");
+  writer.table({"answers_montecarlo", "Monte Carlo success per controller", "", overall});
+  writer.table({"answers_attraction", "Success against the combined initial error, per controller", "", bins});
+}
+
+}  // namespace
+
+AnswersResults read_answers(const std::string& dir) {
+  AnswersResults results;
+  if (dir.empty()) return results;
+  if (!fs::is_directory(dir)) throw InputError(dir, 0, "--answers", "not a directory");
+  const fs::path root(dir);
+  if (fs::exists(root / "lookups" / "metrics.csv")) {
+    results.lookups = simulation::read_comparison_csv((root / "lookups" / "metrics.csv").string());
+  }
+  if (fs::is_directory(root / "controllers")) {
+    std::vector<fs::path> laws;
+    for (const auto& entry : fs::directory_iterator(root / "controllers")) {
+      if (entry.is_directory()) laws.push_back(entry.path());
+    }
+    std::sort(laws.begin(), laws.end());
+    for (const fs::path& law : laws) {
+      const std::string metrics = (law / "metrics.csv").string();
+      std::vector<simulation::CompareRow> rows = simulation::read_comparison_csv(metrics);
+      for (const simulation::CompareRow& r : rows) {
+        if (r.controller != law.filename().string()) {
+          throw InputError(metrics, 0, "controller", "a row flown by another law than its folder " + law.filename().string(),
+                           r.controller);
+        }
+      }
+      results.controllers.insert(results.controllers.end(), rows.begin(), rows.end());
+    }
+  }
+  if (fs::is_directory(root / "montecarlo")) {
+    ClosedLoopInputs inputs;
+    inputs.montecarlo_dir = (root / "montecarlo").string();
+    results.campaigns = read_closed_loop_results(inputs).campaigns;
+  }
+  if (results.empty()) {
+    throw InputError(dir, 0, "--answers", "holds none of lookups/metrics.csv, controllers/<law>/metrics.csv, montecarlo/");
+  }
+  return results;
+}
+
+void add_answers_section(const AnswersResults& results, ReportWriter& writer) {
+  if (results.empty()) return;
+  writer.heading(2, "The thesis's open questions, answered");
+  writer.paragraph("Thesis sec. 8.2 asks whether other cost functions give better look-up rules, and whether the "
+                   "back-stepping design gains anything over a gain-scheduled LQR. The tables below answer with "
+                   "runs of this toolkit (docs/report.md gives the commands); every sentence's counts are computed "
+                   "from the tables' rows.");
+  if (!results.lookups.empty()) add_lookup_answers(results.lookups, writer);
+  if (!results.controllers.empty()) add_controller_answers(results.controllers, writer);
+  if (!results.campaigns.empty()) add_campaign_answers(results.campaigns, writer);
+}
+
+}  // namespace aerobat::report
