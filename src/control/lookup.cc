@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "aerobat/control/optimal_lookup.h"
 #include "aerobat/error.h"
 
 namespace aerobat::control {
@@ -536,7 +537,7 @@ LookupResult BetaCoordinatedLookup::lookup(const LookupRequest& req, const Force
 }
 
 const std::vector<std::string>& lookup_rule_names() {
-  static const std::vector<std::string> names = {"coordinated", "beta_coordinated"};
+  static const std::vector<std::string> names = {"coordinated", "beta_coordinated", "closest", "blended"};
   return names;
 }
 
@@ -547,6 +548,8 @@ std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double ide
                      name);
   }
   if (name == "beta_coordinated") return std::make_unique<BetaCoordinatedLookup>();
+  if (name == "closest") return std::make_unique<ClosestLookup>();
+  if (name == "blended") return std::make_unique<BlendedLookup>();
   std::string allowed;
   for (const std::string& rule : lookup_rule_names()) allowed += (allowed.empty() ? "" : ", ") + rule;
   throw InputError("", 0, "lookup", "unknown look-up rule; allowed: " + allowed, name);
