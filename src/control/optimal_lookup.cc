@@ -96,6 +96,25 @@ Vec4<S> residual(const Problem<S>& p, const Vec4<S>& z, const ForceModel& m, Mat
   return r;
 }
 
+/// With the thrust on a bound: whether the cost decreases along the feasible curve into the allowed
+/// range (the bound's multiplier has the wrong sign), so that the bound is to be released. The curve's
+/// tangent is t = (-adj(B) q, det B) in (delta, T); the cost's derivative along t is -g . adj(B) q.
+bool bound_to_be_released(const Problem<double>& p, const Eigen::Vector4d& z, const ForceModel& m) {
+  const Eigen::Vector3d xi = z.head<3>();
+  const Eigen::Matrix3d R = p.R_ref * math::exp_so3<double>(xi);
+  const Eigen::Vector3d w = R.transpose() * p.u;
+  const Eigen::Vector3d F = m.force<double>(w, z[3]);
+  const Eigen::Matrix3d B = m.d_dw<double>(w, z[3]) * math::hat<double>(w) - math::hat<double>(F);
+  const Eigen::Vector3d q = m.d_dT<double>(w, z[3]);
+  const Eigen::Vector3d n = B.row(1).cross(B.row(2)).transpose() * q[0] + B.row(2).cross(B.row(0)).transpose() * q[1] +
+                            B.row(0).cross(B.row(1)).transpose() * q[2];
+  const double det = B.determinant();
+  const double slope_along_t = -cost_gradient<double>(p, xi, R).dot(n);
+  // Inward: T increasing at the lower bound, decreasing at the upper; t moves T by det B.
+  const double inward = (p.T_bound <= 0.0 ? 1.0 : -1.0) * (det >= 0.0 ? 1.0 : -1.0);
+  return inward * slope_along_t < 0.0;
+}
+
 /// r and dr/dz at z (forward mode).
 Eigen::Vector4d residual_and_jacobian(const Problem<J4>& p, const Eigen::Vector4d& z, const ForceModel& m,
                                       Eigen::Matrix4d* jacobian, double* tangent_norm) {
@@ -314,7 +333,7 @@ LookupResult OptimalLookupBase::solve(const LookupRequest& req, const ForceModel
       const Eigen::Vector4d r = residual<double>(pd, z, m, nullptr, &tangent_norm);
       if (!r.allFinite()) break;
       if (meets_tolerance(r, tangent_norm, force_scale, pd.bound_active)) {
-        ok = pd.bound_active || (z[3] >= 0.0 && z[3] <= max_thrust_N_);
+        ok = pd.bound_active ? !bound_to_be_released(pd, z, m) : (z[3] >= 0.0 && z[3] <= max_thrust_N_);
         break;
       }
       const Eigen::Vector4d step = -(last_inverse_ * r);
