@@ -72,15 +72,18 @@ Vec4<S> residual(const Problem<S>& p, const Vec4<S>& z, const ForceModel& m, Mat
   const Mat3<S> R = p.R_ref * math::exp_so3<S>(xi);
   const Vec3<S> w = R.transpose() * p.u;
   const S T = z[3];
-  const Vec3<S> F = m.force<S>(w, T);
+  // ForceModel's force, d_dw and d_dT, sharing one set of in-plane speeds (ForceModel::speeds is
+  // private to the rules it befriends; these are the same expressions).
+  const dynamics::InPlaneSpeeds<S> speeds = dynamics::in_plane_speeds(w, m.wake(T), dynamics::FlooredInPlaneSpeed{});
+  const Vec3<S> F = dynamics::simple_body_force_B_N(m.k, w, T, speeds);
   Vec4<S> r;
   r.template head<3>() = R * F - p.f;
   if (p.bound_active) {
     r[3] = T - S(p.T_bound);
     if (tangent_norm) *tangent_norm = 1.0;
   } else {
-    const Mat3<S> B = m.d_dw<S>(w, T) * math::hat<S>(w) - math::hat<S>(F);
-    const Vec3<S> q = m.d_dT<S>(w, T);
+    const Mat3<S> B = dynamics::simple_body_force_d_dv(m.k, w, speeds) * math::hat<S>(w) - math::hat<S>(F);
+    const Vec3<S> q = dynamics::simple_body_force_d_dT(m.k, m.air_density_kg_m3 * m.disc_area_m2, w, speeds);
     const Vec3<S> b0 = B.row(0).transpose(), b1 = B.row(1).transpose(), b2 = B.row(2).transpose();
     const Vec3<S> c0 = b1.cross(b2), c1 = b2.cross(b0), c2 = b0.cross(b1);  // adj(B)'s columns
     const Vec3<S> n = q[0] * c0 + q[1] * c1 + q[2] * c2;
