@@ -72,7 +72,7 @@ TEST(NameTable, AnUnknownNameIsRefusedWithTheFieldTheNameAndTheKnownOnes) {
 
 TEST(NameTable, EveryLookUpRuleNameMakesTheRuleOfThatName) {
   for (const std::string& name : control::lookup_rule_names()) EXPECT_EQ(control::make_lookup_rule(name)->name(), name);
-  EXPECT_THROW(control::make_lookup_rule("closest"), InputError);
+  EXPECT_THROW(control::make_lookup_rule("nearest"), InputError);  // "closest" is a rule since issue 17
 }
 
 }  // namespace
