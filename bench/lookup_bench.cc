@@ -9,19 +9,28 @@
 //  - OptimalLookupCold/rule:0|1  the same look-up from a fresh rule each iteration (the NLopt path);
 //  - ClosedLoopClosest/case:0|1  40 s of the four-point hover (0) or the 12 s hover-move-hover (1)
 //                             at 1 kHz with closest, sampled control, no log, simple plant; `rtf` is
-//                             simulated seconds per wall second of the loop (run_scenario's own timing).
+//                             simulated seconds per wall second of the loop (run_scenario's own timing);
+//  - ClosedLoopClosestOnly/case:0|1  the same runs with plant and controller built first (as run_scenario
+//                             builds them, closed_loop_bench.cc's Loop) and only simulation::run_closed_loop
+//                             timed, adding `rtf_cpu`, simulated seconds per CPU second of the loop,
+//                             which another process on the same core does not change.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 #include <array>
+#include <chrono>
+#include <ctime>
 #include <memory>
 #include <string>
 
 #include "aerobat/aero/coefficients.h"
+#include "aerobat/control/backstepping.h"
 #include "aerobat/control/lookup.h"
 #include "aerobat/control/optimal_lookup.h"
+#include "aerobat/dynamics/aero_model.h"
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/geometry/planform.h"
+#include "aerobat/simulation/closed_loop.h"
 #include "aerobat/simulation/scenario.h"
 
 namespace {
@@ -110,15 +119,15 @@ void BM_OptimalLookupCold(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimalLookupCold)->ArgName("rule")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+sim::Scenario closed_loop_case(long which) {
+  if (which == 1) return hover_move_hover("closest");
+  sim::Scenario sc = sim::load_scenario(source_path("data/scenarios/four_point_hover_closest.yaml"));
+  sc.options.duration_s = 40.0;
+  return sc;
+}
+
 void BM_ClosedLoopClosest(benchmark::State& state) {
-  sim::Scenario sc;
-  if (state.range(0) == 0) {
-    sc = sim::load_scenario(source_path("data/scenarios/four_point_hover_beta.yaml"));
-    sc.lookup = "closest";
-    sc.options.duration_s = 40.0;
-  } else {
-    sc = hover_move_hover("closest");
-  }
+  const sim::Scenario sc = closed_loop_case(state.range(0));
   double simulated_s = 0.0, wall_s = 0.0;
   sim::RunSummary last;
   for (auto _ : state) {
@@ -134,5 +143,51 @@ void BM_ClosedLoopClosest(benchmark::State& state) {
   state.SetLabel(label);
 }
 BENCHMARK(BM_ClosedLoopClosest)->ArgName("case")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// Plant and controller as run_scenario builds them on the simple plant (closed_loop_bench.cc's Loop).
+struct Loop {
+  explicit Loop(const sim::Scenario& sc)
+      : planform(aerobat::geometry::load_planform(sc.planform_path)),
+        constants(aerobat::aero::compute_constants(planform)),
+        plant(planform, std::make_shared<aerobat::dynamics::SimpleModel>(constants.simple), aerobat::dynamics::VehicleOptions{}),
+        controller(ctl::ForceModel{constants.simple, planform.air_density_kg_m3, planform.propeller->disc_area_m2(),
+                                   planform.mass->mass_kg},
+                   planform.mass->inertia_B_kg_m2, plant.propeller(), sc.gains, ctl::make_lookup_rule(sc.lookup)) {}
+  aerobat::geometry::Planform planform;
+  aerobat::aero::AerodynamicConstants constants;
+  aerobat::dynamics::Vehicle plant;
+  ctl::BacksteppingController controller;
+};
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+void BM_ClosedLoopClosestOnly(benchmark::State& state) {
+  const sim::Scenario sc = closed_loop_case(state.range(0));
+  const Loop loop(sc);
+  double simulated_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
+  sim::ClosedLoopResult last;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ctl::BacksteppingController controller(loop.controller);
+    sim::Estimator estimator(sc.noise);
+    state.ResumeTiming();
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_s();
+    last = sim::run_closed_loop(loop.plant, controller, *sc.trajectory, estimator, sc.options, {});
+    cpu_s += thread_cpu_s() - cpu0;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    simulated_s += static_cast<double>(last.steps) * sc.options.dt_s;
+  }
+  state.counters["rtf"] = simulated_s / wall_s;
+  state.counters["rtf_cpu"] = simulated_s / cpu_s;
+  state.counters["sim_s"] = static_cast<double>(last.steps) * sc.options.dt_s;
+  state.SetLabel(std::string(state.range(0) == 0 ? "four_point_hover" : "hover_move_hover") + ", closest" +
+                 (last.completed() ? "" : " (not completed)"));
+}
+BENCHMARK(BM_ClosedLoopClosestOnly)->ArgName("case")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
