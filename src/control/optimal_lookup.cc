@@ -442,6 +442,7 @@ LookupResult BlendedLookup::lookup(const LookupRequest& req, const ForceModel& m
     const Eigen::Vector3d xi = math::log_so3<double>(Eigen::Matrix3d(hover_attitude(req.beta_rad[0]).transpose() * coordinated.R_d));
     guess_ << xi, coordinated.T_d;
     has_guess_ = coordinated.converged;
+    has_inverse_ = false;  // the last Jacobian (and active set) is not this point's: full Newton next
     return coordinated;
   }
   BlendTarget target;

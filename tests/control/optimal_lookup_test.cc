@@ -196,6 +196,31 @@ TEST(BlendedLookup, AtCruiseIsTheCoordinatedRuleAndBetweenIsNeitherRule) {
   EXPECT_GT((Bb.R_d - Kb.R_d).norm(), 1e-3);
 }
 
+TEST(BlendedLookup, SlowingDownOutOfCruiseTheBlendLeavesTheCoordinatedAttitudeContinuously) {
+  // Requests whose speed falls from 4.5 to 3.5 m/s in steps of about 1 mm/s: above V_1 the coordinated
+  // answer, below it the
+  // optimiser, warm-started from that answer. Each step moves R_d by the step's share of a smooth path.
+  BlendedLookup blended;
+  Eigen::Matrix3d previous = Eigen::Matrix3d::Zero();
+  int coordinated = 0, warm = 0;
+  double largest_jump = 0.0;
+  for (int k = 0; k <= 900; ++k) {
+    const double scale = 3.9 - 0.001 * k;  // |u| = 1.16 scale on this path
+    const LookupRequest r = path_at(0.7, scale);
+    const LookupResult L = blended.lookup(r, model());
+    ASSERT_TRUE(L.converged && L.feasible) << scale;
+    EXPECT_LT(force_residual(L, r), kForceBalance_N) << scale;
+    coordinated += blended.last_path() == OptimalLookupPath::kCoordinated;
+    warm += blended.last_path() == OptimalLookupPath::kNewton;
+    if (k > 0) largest_jump = std::max(largest_jump, (L.R_d - previous).norm());
+    previous = L.R_d;
+  }
+  EXPECT_GT(coordinated, 100);
+  EXPECT_GT(warm, 100);
+  // One step turns R_d by its share of a smooth path: under 1e-2 (a jump to another attitude would not be).
+  EXPECT_LT(largest_jump, 1e-2);
+}
+
 TEST(BlendedLookup, InHoverIsTheClosestRule) {
   // Below kBlendZeroBelow_mps the weight is 0: the stated bound is the rounding of the same solve,
   // 1e-12, at rest (where the coordinated rule falls back) and in slow flight.
