@@ -10,8 +10,9 @@
 //    closest), 1 above kBlendOneAbove_mps (blended == coordinated).
 //
 // Both subject to the force balance, thrust in [0, max_thrust_N]. The cold start is NLopt's SLSQP
-// (analytic gradients from forward-mode Jets); while tracking a warm-started Newton step on the
-// reduced optimality system replaces it. R_d', R_d'', T_d', T_d'' follow from two chord steps in
+// (analytic gradients from forward-mode Jets) from the beta-coordinated point of the curve, polished by
+// Newton; while tracking, chord iterations with the last inverse Jacobian on the reduced optimality
+// system (then full Newton, then SLSQP) replace it. R_d', R_d'', T_d', T_d'' follow from two chord steps in
 // Taylor2 arithmetic on the same system (the implicit function theorem, as the other rules).
 #pragma once
 
