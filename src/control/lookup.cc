@@ -541,15 +541,16 @@ const std::vector<std::string>& lookup_rule_names() {
   return names;
 }
 
-std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps) {
+std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps,
+                                             double max_thrust_N) {
   if (name == "coordinated") return std::make_unique<CoordinatedLookup>(identity_frame_below_mps);
   if (identity_frame_below_mps != 0.0) {
     throw InputError("", 0, "controller.identity_frame_below_mps", "is an option of the coordinated look-up rule only",
                      name);
   }
   if (name == "beta_coordinated") return std::make_unique<BetaCoordinatedLookup>();
-  if (name == "closest") return std::make_unique<ClosestLookup>();
-  if (name == "blended") return std::make_unique<BlendedLookup>();
+  if (name == "closest") return std::make_unique<ClosestLookup>(max_thrust_N);
+  if (name == "blended") return std::make_unique<BlendedLookup>(max_thrust_N);
   std::string allowed;
   for (const std::string& rule : lookup_rule_names()) allowed += (allowed.empty() ? "" : ", ") + rule;
   throw InputError("", 0, "lookup", "unknown look-up rule; allowed: " + allowed, name);

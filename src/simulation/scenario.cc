@@ -563,7 +563,8 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
                                   planform.mass->mass_kg};
   const double max_thrust_N = planform.propeller->max_thrust_N, dt_s = sc.options.dt_s;
   std::unique_ptr<control::Controller> controller;
-  std::unique_ptr<control::LookupRule> rule = control::make_lookup_rule(sc.lookup, sc.identity_frame_below_mps);
+  std::unique_ptr<control::LookupRule> rule =
+      control::make_lookup_rule(sc.lookup, sc.identity_frame_below_mps, planform.propeller->max_thrust_N);
   switch (sc.controller_law) {
     case control::ControllerLaw::kBackstepping: {
       auto backstepping = std::make_unique<control::BacksteppingController>(

@@ -93,7 +93,9 @@ TEST(ControllerLaw, BothLawsFlyTheSameScenarioAndTheLogSaysWhichFlew) {
     EXPECT_GT(run.rms_moment_Nm, 0.0);
     EXPECT_LE(run.rms_moment_Nm, run.peak_moment_Nm);
     EXPECT_GT(run.rms_thrust_ddot_Nps2, 0.0);
-    if (law == "lqr") EXPECT_EQ(run.lyapunov_increases, 0) << "no Lyapunov function, no increase counted";
+    if (law == "lqr") {
+      EXPECT_EQ(run.lyapunov_increases, 0) << "no Lyapunov function, no increase counted";
+    }
     std::cout << "[ " << law << " ] rms " << run.rms_position_error_m << " m, peak moment " << run.peak_moment_Nm
               << " N m, rms moment " << run.rms_moment_Nm << " N m, rms T'' " << run.rms_thrust_ddot_Nps2 << " N/s^2\n";
   }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -111,7 +112,10 @@ class BetaCoordinatedLookup final : public LookupRule {
 const std::vector<std::string>& lookup_rule_names();
 
 /// One of lookup_rule_names(); @throws InputError otherwise. `identity_frame_below_mps` is the
-/// coordinated rule's option (CoordinatedLookup); it must be 0 for the other rules.
-std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps = 0.0);
+/// coordinated rule's option (CoordinatedLookup); it must be 0 for the other rules. `max_thrust_N` is
+/// the thrust's upper bound of the optimisation-based rules (closest, blended: control/optimal_lookup.h;
+/// infinite: T >= 0 only); the thesis's two rules have no upper bound and ignore it.
+std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps = 0.0,
+                                             double max_thrust_N = std::numeric_limits<double>::infinity());
 
 }  // namespace aerobat::control
