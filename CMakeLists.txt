@@ -91,7 +91,7 @@ aerobat_stage(geometry SOURCES geometry/*.cc READS io PACKAGES yaml-cpp)
 aerobat_stage(aero SOURCES aero/*.cc READS geometry io PACKAGES Ceres::ceres yaml-cpp)
 aerobat_stage(dynamics SOURCES dynamics/*.cc READS aero geometry io PACKAGES Ceres::ceres)
 aerobat_stage(control SOURCES control/*.cc READS dynamics aero io PACKAGES Ceres::ceres NLopt::nlopt)
-aerobat_stage(simulation SOURCES simulation/*.cc READS control dynamics aero geometry io PACKAGES yaml-cpp)
+aerobat_stage(simulation SOURCES simulation/*.cc READS control dynamics aero geometry io PACKAGES yaml-cpp NLopt::nlopt)
 aerobat_stage(identification SOURCES identification/*.cc READS simulation dynamics geometry io
               PACKAGES Ceres::ceres yaml-cpp ${SuiteSparse_LIBRARIES})
 aerobat_stage(viz SOURCES viz/*.cc READS simulation geometry io PACKAGES yaml-cpp)

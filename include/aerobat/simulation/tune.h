@@ -1,0 +1,183 @@
+// One tuning for both controllers (issue 17, item 3; docs/tuning.md): a derivative-free NLopt search
+// (BOBYQA on the logarithms of the gains, bounded a factor kBoundFactor around the start) minimises one
+// cost, the mean over a training set of scenarios of tracking error plus moment and thrust effort, with
+// failed runs priced above every flown one. The search is deterministic for given inputs and resumable
+// through an evaluation journal; its result is a tuned-gains file that simulate, compare and montecarlo
+// apply over a scenario's controller section (--gains).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aerobat/simulation/parallel.h"
+#include "aerobat/simulation/scenario.h"
+
+namespace aerobat::simulation {
+
+// --- The parameters ---------------------------------------------------------------------------------
+
+/// One tuned parameter: its key (the scenario's `controller` key, or `controller.lqr` key, and the gains
+/// file's) and where the scenario keeps it, in the key's unit.
+struct TunedParameter {
+  const char* key;
+  double (*get)(const Scenario&);
+  void (*set)(Scenario&, double);
+};
+
+/// The tuned parameters of a controller law, in the order of the search's vector: for the back-stepping
+/// controller the eight gains of ControllerGains but angular_acceleration_gain (a gain-margin test, 1 by
+/// design); for the LQR the eight Bryson maxima of LqrWeights (the attitude's as attitude_deg).
+const std::vector<TunedParameter>& tuned_parameters(control::ControllerLaw law);
+
+/// The values of the law's parameters in `scenario`, in table order.
+std::vector<double> parameter_values(const Scenario& scenario, control::ControllerLaw law);
+/// Writes `values` (table order) into the scenario and selects the law.
+void set_parameter_values(Scenario& scenario, control::ControllerLaw law, const std::vector<double>& values);
+
+// --- The cost ----------------------------------------------------------------------------------------
+
+/// Weights of the effort terms against the tracking term (docs/tuning.md, "The cost"): at the thesis's
+/// gains on the training hover each effort term is about a third to a half of the tracking term.
+constexpr double kMomentEffortWeight = 5.0;
+constexpr double kThrustEffortWeight = 0.2;
+/// A flown run's cost is C tanh(R / C) <= C for its raw cost R: the ceiling C that every failed run's
+/// cost lies above. 100 is two orders of magnitude above a tracked run's raw cost (about 1 or less).
+constexpr double kFlownCostCeiling = 100.0;
+
+/// The scales that make the cost's terms dimensionless, from the aircraft.
+struct CostReferences {
+  double position_m = 0.0;        ///< the tracked class's RMS bound (outcome.h; default a quarter span)
+  double moment_Nm = 0.0;         ///< moment_authority_Nm: max thrust times half the span
+  double thrust_ddot_Nps2 = 0.0;  ///< the propeller's max_thrust_N per second squared
+};
+/// @param thresholds resolved (OutcomeThresholds::resolve)
+CostReferences cost_references(const geometry::Planform& planform, const OutcomeThresholds& thresholds);
+
+/// One run's cost and its parts.
+struct RunCost {
+  bool flown = false;            ///< completed (tracked or degraded); lost and diverged runs are not
+  double raw = 0.0;              ///< flown: R = e/e_ref + w_M M/M_ref + w_T T''/T''_ref
+  double value = 0.0;            ///< the run's J_i
+  double flown_fraction = 0.0;   ///< the time flown over the duration, in [0, 1]
+};
+
+/// The cost of one run of a set of `set_size` runs (docs/tuning.md): flown J_i = C tanh(R / C) <= C;
+/// failed (lost or diverged at t_stop of a run of duration T) J_i = C (set_size + 2 - t_stop / T) >=
+/// C (set_size + 1), so the set's mean cost with any failed run lies above that of every set flown
+/// whole, and a later failure costs less.
+RunCost run_cost(const RunSummary& summary, double duration_s, const CostReferences& references, std::size_t set_size);
+
+// --- The search --------------------------------------------------------------------------------------
+
+/// The evaluation budget's range.
+constexpr int kMinTuneBudget = 1;
+constexpr int kMaxTuneBudget = 100000;
+/// The search stops when a step changes every log-gain by less than this (0.1 % of a gain).
+constexpr double kLogGainTolerance = 1e-3;
+/// The bounds: each gain within a factor kBoundFactor of its start.
+constexpr double kBoundFactor = 10.0;
+/// BOBYQA's first trust radius in log-gain: a factor 2 on a gain.
+constexpr double kInitialLogStep = 0.6931471805599453;
+
+struct TuneSpec {
+  control::ControllerLaw law = control::ControllerLaw::kBackstepping;
+  int budget = 60;  ///< cost evaluations (each flies every training scenario), in [kMinTuneBudget, kMaxTuneBudget]
+  std::uint64_t seed = 1;  ///< NLopt's generator (BOBYQA draws nothing; recorded so a change of algorithm stays seeded)
+  unsigned threads = 0;    ///< scenarios flown in parallel (0: the hardware's count); the result does not depend on it
+  /// @throws InputError naming "budget" outside its range.
+  void validate() const;
+};
+
+/// A training or held-out scenario with what identifies it: the fingerprint of its file and its
+/// planform's (and coefficients') files.
+struct TuneScenario {
+  Scenario scenario;
+  std::string fingerprint;  ///< 16 hex digits (io/hex.h)
+};
+/// @throws InputError if the scenario's or its planform's file cannot be read.
+TuneScenario tune_scenario(Scenario scenario);
+
+/// One scenario flown with given parameters.
+struct TuneRun {
+  RunSummary summary;
+  RunCost cost;
+};
+
+/// The training set with its models loaded once; evaluates the mean cost of parameter values.
+class TuneProblem {
+ public:
+  /// @throws InputError if `scenarios` is empty, if they do not share the law's parameters (the common
+  ///         start, naming the first scenario that differs and the key), or a model file is bad.
+  TuneProblem(std::vector<TuneScenario> scenarios, control::ControllerLaw law);
+
+  control::ControllerLaw law() const { return law_; }
+  const std::vector<TuneScenario>& scenarios() const { return scenarios_; }
+  /// The common start: the scenarios' own parameter values.
+  const std::vector<double>& start() const { return start_; }
+  /// Every scenario flown with `values`, in scenario order (in parallel on `threads` threads).
+  std::vector<TuneRun> fly(const std::vector<double>& values, unsigned threads) const;
+  /// The mean of the runs' costs, summed in scenario order.
+  double cost(const std::vector<double>& values, unsigned threads) const;
+
+ private:
+  std::vector<TuneScenario> scenarios_;
+  std::vector<ScenarioModels> models_;
+  std::vector<CostReferences> references_;
+  control::ControllerLaw law_;
+  std::vector<double> start_;
+};
+
+struct TuneResult {
+  std::vector<double> start, tuned;  ///< parameter values, table order
+  double cost_before = 0.0, cost_after = 0.0;
+  int evaluations = 0;  ///< distinct cost evaluations (the journal's entries)
+  int replayed = 0;     ///< of which taken from the journal
+  std::string stop_reason;
+};
+
+/// The fingerprint of everything that decides the search's path: law, budget, seed, the constants of
+/// the search and the cost, each training scenario's name and fingerprint, aerobat's version.
+std::string tune_inputs_id(const TuneProblem& problem, const TuneSpec& spec);
+
+/// Runs the search. With a journal path, every evaluation is appended to it as it is made (the
+/// parameters and cost as hexadecimal floats, exact); a journal already there is replayed first, so
+/// rerunning an interrupted search continues it on the same path to the same result.
+/// @throws InputError if the spec is out of range, or the journal is not one of this search's (other
+///         inputs: naming the journal, its inputs id and this search's) or is malformed.
+TuneResult tune(const TuneProblem& problem, const TuneSpec& spec, const std::string& journal_path = "",
+                const ProgressCallback& progress = {});
+
+/// The before/after table of a set of runs (Markdown): per scenario the outcome, the RMS position
+/// error, the peak and RMS moment, the RMS T'' and the cost; a lost or diverged run's figures are "-".
+std::string tune_table(const std::vector<std::string>& names, const std::vector<TuneRun>& before,
+                       const std::vector<TuneRun>& after);
+/// Each scenario flown as it stands (held-out evaluation), in parallel; each run's cost as a set of one.
+/// A lost or diverged run is a result (a controller that cannot be designed: diverged at 0 s).
+std::vector<TuneRun> fly_scenarios(const std::vector<Scenario>& scenarios, unsigned threads);
+
+// --- The tuned-gains file ----------------------------------------------------------------------------
+
+struct TunedGains {
+  control::ControllerLaw law = control::ControllerLaw::kBackstepping;
+  std::vector<double> values;  ///< tuned_parameters(law) order
+  double cost_before = 0.0, cost_after = 0.0;
+  int evaluations = 0;
+  std::uint64_t seed = 1;
+  struct Training {
+    std::string file, fingerprint;
+  };
+  std::vector<Training> training;
+  std::string inputs_id;  ///< tune_inputs_id of the search
+  std::string command;    ///< the command line that made it
+};
+
+/// The file's YAML text (docs/tuning.md, "The tuned-gains file"); numbers written to round-trip exactly.
+std::string tuned_gains_yaml(const TunedGains& gains);
+/// @throws InputError naming file, line and field (unknown or missing keys, bad numbers, unknown law).
+TunedGains parse_tuned_gains(const std::string& text, const std::string& source_name);
+TunedGains read_tuned_gains(const std::string& path);
+/// The file's law and values over the scenario's controller section: the file selects its law.
+void apply_tuned_gains(const TunedGains& gains, Scenario& scenario);
+
+}  // namespace aerobat::simulation
