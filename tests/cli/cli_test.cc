@@ -204,7 +204,7 @@ TEST(CommandTable, EveryCommandHasItsOwnNameAndTheHelpListsEachOne) {
     ASSERT_NE(sub, nullptr);
     EXPECT_TRUE(names.insert(sub->get_name()).second) << sub->get_name() << " twice in the table";
   }
-  EXPECT_EQ(names.size(), 14u);
+  EXPECT_EQ(names.size(), 15u);
   std::ostringstream out, err;
   ASSERT_EQ(run({"--help"}, out, err), 0);
   for (const std::string& name : names) EXPECT_NE(out.str().find(name), std::string::npos) << name;

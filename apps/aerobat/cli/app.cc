@@ -55,6 +55,7 @@ std::vector<std::unique_ptr<Command>> all_commands() {
   table.push_back(command(add_campaign_merge_command, run_campaign_merge));
   table.push_back(command(add_montecarlo_command, run_montecarlo));
   table.push_back(command(add_merge_command, run_merge));
+  table.push_back(command(add_tune_command, run_tune));
   return table;
 }
 

@@ -99,6 +99,8 @@ CLI::App* add_compare_command(CLI::App& app, CompareArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "fly scenarios x look-up rules x plants x options with the simple-model controller; tabulate the metrics");
   cmd->add_option("scenarios", a.scenarios, "scenario files (YAML, docs/scenario-format.md)")->required();
+  cmd->add_option("--gains", a.gains,
+                  "tuned-gains file (aerobat tune) applied over every scenario's controller; it selects its law");
   cmd->add_option("--lookup", a.lookups, "look-up rules, comma-separated (default: each scenario's own)")
       ->delimiter(',')
       ->check(CLI::IsMember(control::lookup_rule_names()));
@@ -146,6 +148,7 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   // Everything the user gave is checked before the first run.
   std::vector<std::string> inputs = a.scenarios;
   if (!a.planform.empty()) inputs.push_back(a.planform);
+  if (!a.gains.empty()) inputs.push_back(a.gains);
   io::check_output_directory(a.output, "--output", inputs);
   simulation::CompareSettings settings = a.settings;
   if (!(std::isfinite(a.max_moment_Nm) && a.max_moment_Nm > 0.0)) {
@@ -154,6 +157,7 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   settings.max_moment_B_Nm = Eigen::Vector3d::Constant(a.max_moment_Nm);
   check_noise(settings.noise);
   std::vector<simulation::Scenario> scenarios = load_scenarios(a.scenarios, a.planform, a.duration_s);
+  for (simulation::Scenario& s : scenarios) apply_gains_option(a.gains, s);
   const std::vector<simulation::CompareCase> all_cases = simulation::expand_variants(
       simulation::expand_comparison(scenarios, a.lookups, a.plants, a.moments, a.options, settings), a.grid);
   const simulation::Shard shard = simulation::parse_shard(a.shard, "--shard");
@@ -309,6 +313,7 @@ CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "montecarlo", "seeded Monte Carlo of a scenario: random initial, parameter and sensor errors; success rates");
   cmd->add_option("scenario", a.scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--gains", a.gains, "tuned-gains file (aerobat tune) applied over the scenario's controller; it selects its law");
   simulation::MonteCarloSpec& spec = a.spec;
   cmd->add_option("-n,--runs", spec.runs, "number of runs in the whole campaign")->capture_default_str()->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", spec.seed, "campaign seed")->capture_default_str();
@@ -352,10 +357,17 @@ void report_summary(const simulation::MonteCarloSummary& s, const std::string& s
 }  // namespace
 
 int run_montecarlo(const MonteCarloArgs& a, std::ostream& out, std::ostream& err) {
-  io::check_output_file(a.output, "--output", {a.scenario});
-  io::check_output_file(a.summary, "--summary", {a.scenario, a.output});
+  io::check_output_file(a.output, "--output", {a.scenario, a.gains});
+  io::check_output_file(a.summary, "--summary", {a.scenario, a.output, a.gains});
   simulation::Scenario scenario = simulation::load_scenario(a.scenario);
   io::check_output_file(a.output, "--output", {scenario.planform_path, scenario.coefficients_path});
+  if (!a.gains.empty() && (a.resume || a.shard != "1/1")) {
+    // The runs file's campaign line fingerprints the scenario file, not a gains file applied over it:
+    // shards or a resumed file of other gains would pass as this campaign's.
+    throw InputError("", 0, "--gains", "cannot be combined with --shard or --resume (the campaign line does not "
+                     "fingerprint the gains file)", a.gains);
+  }
+  apply_gains_option(a.gains, scenario);
   if (a.plant) scenario.plant = *a.plant;
   if (!a.lookup.empty()) scenario.lookup = a.lookup;
   apply_duration(scenario, a.duration_s, "--duration-s");

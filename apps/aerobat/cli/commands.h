@@ -21,6 +21,7 @@
 #include "aerobat/simulation/log_reader.h"
 #include "aerobat/simulation/monte_carlo.h"
 #include "aerobat/simulation/scenario.h"
+#include "aerobat/simulation/tune.h"
 #include "aerobat/viz/replay.h"
 
 namespace aerobat::cli {
@@ -151,6 +152,7 @@ struct BalanceArgs {
 
 struct SimulateArgs {
   std::string scenario;
+  std::string gains;   ///< tuned-gains file applied over the scenario's controller ("" = none)
   std::string output;  ///< "" = <scenario name>.csv in the current directory
   std::optional<simulation::PlantKind> plant;  ///< override of the scenario's
   std::string lookup;                          ///< override of the scenario's ("" = its own)
@@ -186,6 +188,7 @@ void add_noise_options(CLI::App& cmd, simulation::EstimatorNoise& noise);
 
 struct CompareArgs {
   std::vector<std::string> scenarios, lookups;
+  std::string gains;  ///< tuned-gains file applied over every scenario's controller ("" = none)
   std::vector<simulation::PlantKind> plants = all_values(simulation::plant_names());
   std::vector<simulation::CompareOption> options = all_values(simulation::compare_option_names());
   std::vector<dynamics::MomentPremise> moments;  ///< empty: each scenario's own premise
@@ -222,6 +225,7 @@ struct CampaignMergeArgs {
 
 struct MonteCarloArgs {
   std::string scenario, output, summary, shard = "1/1";
+  std::string gains;  ///< tuned-gains file applied over the scenario's controller ("" = none)
   std::optional<simulation::PlantKind> plant;  ///< override of the scenario's
   std::string lookup;                          ///< override of the scenario's ("" = its own)
   simulation::MonteCarloSpec spec;
@@ -230,6 +234,18 @@ struct MonteCarloArgs {
   double duration_s = std::nan("");  ///< NaN (not given): the scenario's
   unsigned threads = 0;
 };
+
+/// Options of `aerobat tune` (docs/tuning.md).
+struct TuneArgs {
+  std::vector<std::string> scenarios, held_out;
+  simulation::TuneSpec spec;  ///< --controller, --budget, --seed, --threads
+  std::string output;
+  std::string journal;  ///< "" = <output>.journal
+};
+
+/// The tuned-gains file `path` (given by --gains) applied over `scenario`'s controller section; nothing
+/// for an empty path. @throws InputError as read_tuned_gains.
+void apply_gains_option(const std::string& path, simulation::Scenario& scenario);
 
 struct MergeArgs {
   std::vector<std::string> shards;
@@ -244,6 +260,8 @@ CLI::App* add_campaign_merge_command(CLI::App& app, CampaignMergeArgs& args);
 int run_campaign_merge(const CampaignMergeArgs& args, std::ostream& out, std::ostream& err);
 CLI::App* add_montecarlo_command(CLI::App& app, MonteCarloArgs& args);
 int run_montecarlo(const MonteCarloArgs& args, std::ostream& out, std::ostream& err);
+CLI::App* add_tune_command(CLI::App& app, TuneArgs& args);
+int run_tune(const TuneArgs& args, std::ostream& out, std::ostream& err);
 CLI::App* add_merge_command(CLI::App& app, MergeArgs& args);
 int run_merge(const MergeArgs& args, std::ostream& out, std::ostream& err);
 CLI::App* add_report_command(CLI::App& app, ReportArgs& args);

@@ -14,6 +14,7 @@ namespace aerobat::cli {
 CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& a) {
   CLI::App* cmd = app.add_subcommand("simulate", "run a closed-loop scenario (plant, look-up rule, trajectory) and log it");
   cmd->add_option("scenario", a.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
+  cmd->add_option("--gains", a.gains, "tuned-gains file (aerobat tune) applied over the scenario's controller; it selects its law");
   cmd->add_option("-o,--output", a.output, "log CSV (default: <scenario name>.csv in the current directory)");
   add_choice(*cmd, "--plant", a.plant, simulation::plant_names(), "override the plant");
   cmd->add_option("--lookup", a.lookup, "override the look-up rule")->check(CLI::IsMember(control::lookup_rule_names()));
@@ -24,12 +25,13 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& a) {
 int run_simulate(const SimulateArgs& a, std::ostream& out, std::ostream& err) {
   (void)err;
   simulation::Scenario scenario = simulation::load_scenario(a.scenario);
+  apply_gains_option(a.gains, scenario);
   if (!a.lookup.empty()) scenario.lookup = a.lookup;
   if (a.plant) scenario.plant = *a.plant;
   const std::string path = a.output.empty() ? scenario.name + ".csv" : a.output;
   if (!a.no_log) {
     io::check_output_file(path, "--output",
-                          {a.scenario, scenario.planform_path, scenario.coefficients_path});
+                          {a.scenario, scenario.planform_path, scenario.coefficients_path, a.gains});
   }
   std::ostringstream log;
   const simulation::RunSummary s = simulation::run_scenario(scenario, a.no_log ? nullptr : &log);
