@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The Nexus pipeline, in the order data flows: fit -> sweeps -> trims and the open-loop fidelity map ->
-# the thesis's simulations and their replays -> the closed-loop comparison -> Monte Carlo -> report.
+# the thesis's simulations and their replays -> the closed-loop comparison -> Monte Carlo -> the open
+# questions (look-up rules; back-stepping against LQR, tuned alike) -> report.
 # Used by tools/main.sh (out/nexus, reports/nexus) and by the report regression test (a scratch folder).
 #
 #   bash tools/pipeline.sh CLI OUT_DIR REPORT_DIR
@@ -96,8 +97,31 @@ step "Monte Carlo: two campaigns of 200 runs of 20 s of the four-point hover"
 step "section laws in closed loop: the thesis scenarios with the measured flat plate (docs/section-laws.md)"
 bash tools/section_law_study.sh "$cli" "$out/section_laws" >/dev/null
 
+step "the thesis's open questions (sec. 8.2): four look-up rules; back-stepping and LQR, tuned alike"
+answers="$out/answers"
+mkdir -p "$answers/tuning" "$answers/controllers" "$answers/montecarlo"
+# The four rules on the thesis's scenarios, on the simple and the finite-section plant.
+"$cli" compare "${thesis_scenarios[@]}" --lookup coordinated,beta_coordinated,closest,blended \
+  --plant simple,finite_section --moment net --option nominal --no-logs -o "$answers/lookups" >/dev/null
+# One tuning per law on the same training set and cost (docs/tuning.md), from a fresh journal (a journal
+# left by another build would replay its costs); then both on the held-out segments and the thesis's
+# scenarios, every plant, nominal and with sensor noise, and one Monte Carlo campaign each (seeded alike).
+tuning=(data/scenarios/tuning/hover_step_beta.yaml data/scenarios/tuning/helix_segment_finite_section.yaml
+  data/scenarios/tuning/hover_recovery_noise.yaml)
+held_out=(data/scenarios/tuning/hover_turn_beta_held_out.yaml data/scenarios/tuning/helix_fast_held_out.yaml
+  "${thesis_scenarios[@]}")
+for law in backstepping lqr; do
+  rm -f "$answers/tuning/$law.yaml.journal"
+  "$cli" tune "${tuning[@]}" --controller "$law" --budget 120 -o "$answers/tuning/$law.yaml" >/dev/null
+  "$cli" compare "${held_out[@]}" --gains "$answers/tuning/$law.yaml" --moment net --option nominal,noise \
+    --no-logs -o "$answers/controllers/$law" >/dev/null
+  "$cli" montecarlo "$scenarios/four_point_hover_beta.yaml" --gains "$answers/tuning/$law.yaml" -n 100 --seed 4 \
+    --duration-s 20 --position-error-m 2 --velocity-error-mps 2 --attitude-error-deg 60 \
+    -o "$answers/montecarlo/$law.csv" >/dev/null
+done
+
 step "report"
 "$cli" report --planform "$planform" --coefficients "$out/coefficients.yaml" --forces "$out/forces.csv" \
   --compare "$out/compare" --montecarlo "$out/montecarlo" --fidelity "$out/fidelity" \
-  --section-laws "$out/section_laws" --balance planforms/nexus.yaml \
+  --section-laws "$out/section_laws" --answers "$answers" --balance planforms/nexus.yaml \
   --balance planforms/nexus_thesis_mass.yaml --balance planforms/nexus_sm10.yaml --name nexus -o "$report"

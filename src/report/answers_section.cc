@@ -2,6 +2,7 @@
 #include "aerobat/report/answers_section.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <tuple>
@@ -101,15 +102,28 @@ std::pair<std::map<std::string, int>, int> best_counts(const std::vector<simulat
   return {counts, groups};
 }
 
-/// The groups in which some run of `field` name was not tracked: "name: outcome in group".
+/// "a 2 of 8 (1 degraded, 1 lost), b 0 of 8": per name of `field`, in order, the runs not tracked and
+/// their classes (the table names each one with its class).
 std::string untracked_text(const std::vector<simulation::CompareRow>& rows, const std::string simulation::CompareRow::*field) {
   std::string text;
-  for (const simulation::CompareRow& r : rows) {
-    if (tracked(r)) continue;
-    text += (text.empty() ? "" : "; ") + r.*field + " " + simulation::outcome_text(r.summary) + " in " +
-            group_text(group_of(r));
+  for (const std::string& name : names_in_order(rows, field)) {
+    std::map<simulation::Outcome, int> classes;
+    int runs = 0, untracked = 0;
+    for (const simulation::CompareRow& r : rows) {
+      if (r.*field != name) continue;
+      ++runs;
+      if (tracked(r)) continue;
+      ++untracked;
+      ++classes[r.summary.outcome];
+    }
+    text += (text.empty() ? "" : ", ") + name + " " + std::to_string(untracked) + " of " + std::to_string(runs);
+    std::string detail;
+    for (const auto& [outcome, count] : classes) {
+      detail += (detail.empty() ? "" : ", ") + std::to_string(count) + " " + simulation::to_string(outcome);
+    }
+    if (!detail.empty()) text += " (" + detail + ")";
   }
-  return text.empty() ? "none" : text;
+  return text;
 }
 
 void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportWriter& writer) {
@@ -134,7 +148,7 @@ void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportW
       "acceleration in hover came from: " + tally(rules, hover_best) + "; the lowest peak moment (of " +
       std::to_string(moment_groups) + "): " + tally(rules, moment_best) + "; the lowest RMS position error (of " +
       std::to_string(error_groups) + "): " + tally(rules, error_best) + ". Runs not tracked: " +
-      untracked_text(rows, &simulation::CompareRow::lookup) +
+      untracked_text(rows, &simulation::CompareRow::lookup) + " (the table gives each one's class)" +
       ". These hold for the scenarios, plants and options of the table only.");
   writer.table({"answers_lookups", "The look-up rules on the same trajectories",
                 "Errors of the true state over the whole run; '-' for a run that was lost or diverged (its class "
@@ -181,6 +195,13 @@ void add_controller_answers(const std::vector<simulation::CompareRow>& rows, Rep
                 table});
 }
 
+/// A fraction as a percentage with one decimal, for a sentence ("85.1 %"); the tables keep full precision.
+std::string percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
+
 void add_campaign_answers(const std::vector<CampaignResults>& campaigns, ReportWriter& writer) {
   writer.heading(3, "Monte Carlo success and the domain of attraction, per controller");
   CsvTable overall({"controller", "scenario", "runs", "successes", "diverged", "success_rate", "wilson_lower", "wilson_upper"});
@@ -196,10 +217,9 @@ void add_campaign_answers(const std::vector<CampaignResults>& campaigns, ReportW
                     b.wilson_lower, b.wilson_upper});
     }
     const simulation::SuccessBin* edge = s.by_combined.empty() ? nullptr : &s.by_combined.back();
-    text += (text.empty() ? "" : "; ") + c.name + ": " + format_number(100 * s.rate) + " % of " +
-            std::to_string(s.runs) + " runs (95 % interval " + format_number(100 * s.wilson_lower) + "-" +
-            format_number(100 * s.wilson_upper) + " %)";
-    if (edge) text += ", " + format_number(100 * edge->rate) + " % in the outermost bin of initial error";
+    text += (text.empty() ? "" : "; ") + c.name + ": " + percent(s.rate) + " of " + std::to_string(s.runs) +
+            " runs (95 % interval " + percent(s.wilson_lower) + " to " + percent(s.wilson_upper) + ")";
+    if (edge) text += ", " + percent(edge->rate) + " in the outermost bin of initial error";
   }
   writer.paragraph("The same campaign (scenario, random initial errors, plant-parameter errors and estimator noise, "
                    "seeded alike) flown by each controller with its tuned gains. Success: " + text +

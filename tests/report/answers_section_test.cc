@@ -91,7 +91,7 @@ TEST_F(AnswersSectionTest, ItsSentencesCountTheBestRuleAndControllerOfEachGroupA
             std::string::npos)
       << index;
   EXPECT_NE(index.find("the lowest peak moment (of 2): beta_coordinated 2, closest 0"), std::string::npos) << index;
-  EXPECT_NE(index.find("closest lost at 3.5 s"), std::string::npos) << index;
+  EXPECT_NE(index.find("Runs not tracked: beta_coordinated 0 of 3, closest 1 of 3 (1 lost)"), std::string::npos) << index;
   EXPECT_NE(index.find("Tracked: backstepping 2 of 2, lqr 2 of 2"), std::string::npos) << index;
   EXPECT_NE(index.find("the lower RMS position error came from: backstepping 1, lqr 1"), std::string::npos) << index;
   EXPECT_NE(index.find("the lower peak moment (of 2): backstepping 2, lqr 0"), std::string::npos) << index;
