@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "aerobat/control/optimal_lookup.h"
+#include "lookup_taylor.h"
 #include "aerobat/error.h"
 
 namespace aerobat::control {
@@ -40,27 +41,9 @@ using J2 = math::Taylor2;  // second-order Taylor arithmetic in time
 
 J2 taylor(double a, double d1, double d2) { return {a, d1, d2}; }
 
-Vec3<J2> taylor(const Taylor3& t) {
-  return Vec3<J2>(taylor(t.value.x(), t.d1.x(), t.d2.x()), taylor(t.value.y(), t.d1.y(), t.d2.y()),
-                  taylor(t.value.z(), t.d1.z(), t.d2.z()));
-}
+using detail::taylor;  // the request's vectors in Taylor2 (lookup_taylor.h)
+using detail::unpack;  // and the solution back
 
-/// Fills the result's R_d, T_d and derivatives (and w_d) from second-order Jets.
-void unpack(const Mat3<J2>& R, const J2& T, LookupResult& out) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      out.R_d(i, j) = R(i, j).v;
-      out.R_d_dot(i, j) = R(i, j).d1;
-      out.R_d_ddot(i, j) = R(i, j).d2;
-    }
-  }
-  out.T_d = T.v;
-  out.T_d_dot = T.d1;
-  out.T_d_ddot = T.d2;
-  // hat(w_d) = R_d^T R_d', and its derivative R_d'^T R_d' + R_d^T R_d'' (both skew).
-  out.w_d_B = math::vee<double>(out.R_d.transpose() * out.R_d_dot);
-  out.w_d_dot_B = math::vee<double>(out.R_d_dot.transpose() * out.R_d_dot + out.R_d.transpose() * out.R_d_ddot);
-}
 
 template <typename S>
 Mat3<S> rot_x(const S& a) {

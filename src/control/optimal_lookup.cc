@@ -9,6 +9,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/math/taylor.h"
+#include "lookup_taylor.h"
 
 namespace aerobat::control {
 
@@ -225,11 +226,8 @@ bool slsqp(const Problem<J4>& p, const ForceModel& m, double max_thrust_N, Eigen
 
 // --- Taylor2 -----------------------------------------------------------------------------------------
 
-Vec3<J2> taylor(const Taylor3& t) {
-  Vec3<J2> v;
-  for (int i = 0; i < 3; ++i) v[i] = J2(t.value[i], t.d1[i], t.d2[i]);
-  return v;
-}
+using detail::taylor;  // lookup_taylor.h, shared with the thesis's rules
+using detail::unpack;
 
 /// R_ref = R_z(beta - 90 deg) R_y(90 deg): nose up (x_b = -e_z), body y at heading beta.
 template <typename S>
@@ -252,20 +250,6 @@ Vec4<J2> constant_times(const Eigen::Matrix4d& A, const Vec4<J2>& x) {
   return y;
 }
 
-void unpack(const Mat3<J2>& R, const J2& T, LookupResult& out) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      out.R_d(i, j) = R(i, j).v;
-      out.R_d_dot(i, j) = R(i, j).d1;
-      out.R_d_ddot(i, j) = R(i, j).d2;
-    }
-  }
-  out.T_d = T.v;
-  out.T_d_dot = T.d1;
-  out.T_d_ddot = T.d2;
-  out.w_d_B = math::vee<double>(out.R_d.transpose() * out.R_d_dot);
-  out.w_d_dot_B = math::vee<double>(out.R_d_dot.transpose() * out.R_d_dot + out.R_d.transpose() * out.R_d_ddot);
-}
 
 /// The first start of SLSQP: the beta-coordinated point of the feasible curve (the attitude of the curve
 /// whose body y axis keeps the reference's heading), as (xi, T) about R_ref; (0, |f|) if it fails.

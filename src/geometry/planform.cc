@@ -3,6 +3,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/checks.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/math/scalar.h"
 
 #include <algorithm>
@@ -127,15 +128,6 @@ std::string serialise_aerodynamics(const Planform& planform) {
   return out;
 }
 
-/// FNV-1a, 64 bit.
-std::uint64_t fnv1a_64(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char ch : text) {
-    hash ^= static_cast<unsigned char>(ch);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
 
 }  // namespace
 
@@ -244,6 +236,6 @@ std::vector<const Plate*> Planform::plates() const {
   return result;
 }
 
-std::uint64_t Planform::fingerprint() const { return fnv1a_64(serialise_aerodynamics(*this)); }
+std::uint64_t Planform::fingerprint() const { return io::fnv1a_64(serialise_aerodynamics(*this)); }
 
 }  // namespace aerobat::geometry

@@ -7,6 +7,7 @@
 
 #include "aerobat/error.h"
 #include "aerobat/io/files.h"
+#include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
 
 namespace aerobat::simulation {
@@ -68,14 +69,9 @@ ShardId parse_shard_line(const std::string& line, const std::string& path) {
 }  // namespace
 
 std::uint64_t campaign_fingerprint(const std::vector<std::string>& labels) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const std::string& label : labels) {
-    for (unsigned char c : label + "\n") {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-  }
-  return h;
+  std::string text;
+  for (const std::string& label : labels) text += label + "\n";
+  return io::fnv1a_64(text);
 }
 
 std::string shard_line(const std::string& command, Shard shard, std::size_t items, std::uint64_t campaign) {

@@ -44,14 +44,6 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string g17(double v) {
   char buffer[40];
@@ -261,7 +253,7 @@ std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec) {
     os << in.rdbuf();
     scenario_text = os.str();
   }
-  return io::hex16(fnv1a(spec_text(scenario, spec) + "\n" + scenario_text + "\n" + AEROBAT_VERSION));
+  return io::hex16(io::fnv1a_64(spec_text(scenario, spec) + "\n" + scenario_text + "\n" + AEROBAT_VERSION));
 }
 
 std::string runs_csv(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,

@@ -44,15 +44,6 @@ const std::vector<TunedParameter> kLqrParameters = {
     AEROBAT_WEIGHT(thrust_ddot_Nps2), AEROBAT_WEIGHT(moment_Nm)};
 #undef AEROBAT_WEIGHT
 
-/// FNV-1a, 64 bit (the fingerprints of planform.cc and monte_carlo.cc).
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string g17(double v) {
   char buffer[40];
@@ -160,7 +151,7 @@ TuneScenario tune_scenario(Scenario scenario) {
   const std::string text = file_text(scenario.source_file) + "\n" + file_text(scenario.planform_path) + "\n" +
                            file_text(scenario.coefficients_path);
   TuneScenario t;
-  t.fingerprint = io::hex16(fnv1a(text));
+  t.fingerprint = io::hex16(io::fnv1a_64(text));
   t.scenario = std::move(scenario);
   return t;
 }
@@ -246,7 +237,7 @@ std::string tune_inputs_id(const TuneProblem& problem, const TuneSpec& spec) {
      << "; thrust_weight=" << g17(kThrustEffortWeight) << "; ceiling=" << g17(kFlownCostCeiling)
      << "; version=" << AEROBAT_VERSION;
   for (const TuneScenario& t : problem.scenarios()) os << "\n" << t.scenario.name << " " << t.fingerprint;
-  return io::hex16(fnv1a(os.str()));
+  return io::hex16(io::fnv1a_64(os.str()));
 }
 
 // --- The search ----------------------------------------------------------------------------------------
