@@ -2,6 +2,7 @@
 #include "aerobat/report/answers_section.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -66,16 +67,6 @@ double rms_thrust_ddot(const simulation::RunSummary& s) { return s.rms_thrust_dd
 double hover_acceleration(const simulation::RunSummary& s) { return s.peak_angular_acceleration_in_hover_radps2; }
 double infeasible(const simulation::RunSummary& s) { return s.infeasible_lookup_s; }
 
-/// "a 3, b 1": how often each name was the best, in the order of `names`.
-std::string tally(const std::vector<std::string>& names, const std::map<std::string, int>& counts) {
-  std::string text;
-  for (const std::string& n : names) {
-    const auto found = counts.find(n);
-    text += (text.empty() ? "" : ", ") + n + " " + std::to_string(found == counts.end() ? 0 : found->second);
-  }
-  return text;
-}
-
 std::vector<std::string> names_in_order(const std::vector<simulation::CompareRow>& rows,
                                         const std::string simulation::CompareRow::*field) {
   std::vector<std::string> names;
@@ -85,21 +76,51 @@ std::vector<std::string> names_in_order(const std::vector<simulation::CompareRow
   return names;
 }
 
-/// For each group whose runs were all tracked, the name (`field`) of the run with the least `metric`;
-/// returns the tally sentence's counts and the number of such groups.
-std::pair<std::map<std::string, int>, int> best_counts(const std::vector<simulation::CompareRow>& rows,
-                                                        const std::string simulation::CompareRow::*field,
-                                                        double (*metric)(const simulation::RunSummary&)) {
-  std::map<std::string, int> counts;
-  int groups = 0;
+/// Two figures of one group within this fraction of the larger are a tie: rules that coincide by
+/// construction (blended is coordinated in cruise and closest in hover; closest is the beta-coordinated
+/// attitude in hover) agree to their solvers' tolerances, and a difference below a millionth is none a
+/// reader would act on.
+constexpr double kTieRelative = 1e-6;
+
+/// Per figure, over the groups in which every run was tracked: how often each name was alone the least,
+/// how many groups tied for the least, and how many groups had the figure at all (a group in which
+/// every run's figure is 0 has none: e.g. no hover in the trajectory, so no hover acceleration).
+struct BestCounts {
+  std::map<std::string, int> best;
+  int groups = 0, ties = 0;
+};
+
+BestCounts best_counts(const std::vector<simulation::CompareRow>& rows, const std::string simulation::CompareRow::*field,
+                       double (*metric)(const simulation::RunSummary&)) {
+  BestCounts out;
   for (const auto& [group, members] : grouped(rows)) {
     if (members.size() < 2 || !std::all_of(members.begin(), members.end(), [](auto* r) { return tracked(*r); })) continue;
-    ++groups;
-    const simulation::CompareRow* best = *std::min_element(
-        members.begin(), members.end(), [&](auto* a, auto* b) { return metric(a->summary) < metric(b->summary); });
-    ++counts[best->*field];
+    if (std::all_of(members.begin(), members.end(), [&](auto* r) { return metric(r->summary) == 0.0; })) continue;
+    ++out.groups;
+    const double least = metric((*std::min_element(members.begin(), members.end(), [&](auto* x, auto* y) {
+                                  return metric(x->summary) < metric(y->summary);
+                                }))->summary);
+    std::vector<const simulation::CompareRow*> at_least;
+    for (const simulation::CompareRow* r : members) {
+      if (metric(r->summary) - least <= kTieRelative * std::abs(metric(r->summary))) at_least.push_back(r);
+    }
+    if (at_least.size() > 1) {
+      ++out.ties;
+    } else {
+      ++out.best[at_least.front()->*field];
+    }
   }
-  return {counts, groups};
+  return out;
+}
+
+/// "of 5 groups: a 3, b 1, tied 1".
+std::string tally(const std::vector<std::string>& names, const BestCounts& counts) {
+  std::string text = "of " + std::to_string(counts.groups) + " groups: ";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto found = counts.best.find(names[i]);
+    text += (i ? ", " : "") + names[i] + " " + std::to_string(found == counts.best.end() ? 0 : found->second);
+  }
+  return text + ", tied " + std::to_string(counts.ties);
 }
 
 /// "a 2 of 8 (1 degraded, 1 lost), b 0 of 8": per name of `field`, in order, the runs not tracked and
@@ -137,19 +158,19 @@ void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportW
     table.add_row(row);
   }
   const std::vector<std::string> rules = names_in_order(rows, &simulation::CompareRow::lookup);
-  const auto [hover_best, hover_groups] = best_counts(rows, &simulation::CompareRow::lookup, hover_acceleration);
-  const auto [moment_best, moment_groups] = best_counts(rows, &simulation::CompareRow::lookup, peak_moment);
-  const auto [error_best, error_groups] = best_counts(rows, &simulation::CompareRow::lookup, rms_error);
+  const BestCounts hover = best_counts(rows, &simulation::CompareRow::lookup, hover_acceleration);
+  const BestCounts moment = best_counts(rows, &simulation::CompareRow::lookup, peak_moment);
+  const BestCounts error = best_counts(rows, &simulation::CompareRow::lookup, rms_error);
   writer.paragraph(
       "Every look-up rule flown on the same trajectories, plants and options (docs/control.md: `coordinated` "
       "and `beta_coordinated` are the thesis's, `closest` and `blended` the orientation nearest a reference "
-      "subject to the force balance, solved with NLopt). Of the " + std::to_string(hover_groups) +
-      " groups (scenario, plant, premise, option) in which every rule tracked, the lowest peak angular "
-      "acceleration in hover came from: " + tally(rules, hover_best) + "; the lowest peak moment (of " +
-      std::to_string(moment_groups) + "): " + tally(rules, moment_best) + "; the lowest RMS position error (of " +
-      std::to_string(error_groups) + "): " + tally(rules, error_best) + ". Runs not tracked: " +
-      untracked_text(rows, &simulation::CompareRow::lookup) + " (the table gives each one's class)" +
-      ". These hold for the scenarios, plants and options of the table only.");
+      "subject to the force balance, solved with NLopt). Over the groups (scenario, plant, premise, option) in "
+      "which every rule tracked, the rule alone with the least figure, or a tie (within a millionth), "
+      "counted: peak angular acceleration in hover (groups whose trajectory hovers), " + tally(rules, hover) +
+      "; peak moment, " + tally(rules, moment) + "; RMS position error, " + tally(rules, error) +
+      ". Runs not tracked: " + untracked_text(rows, &simulation::CompareRow::lookup) +
+      " (the table gives each one's class). These hold for the scenarios, plants and options of the table "
+      "only.");
   writer.table({"answers_lookups", "The look-up rules on the same trajectories",
                 "Errors of the true state over the whole run; '-' for a run that was lost or diverged (its class "
                 "says when). Hover: where the reference speed is below 1e-6 m/s.",
@@ -167,9 +188,9 @@ void add_controller_answers(const std::vector<simulation::CompareRow>& rows, Rep
     table.add_row(row);
   }
   const std::vector<std::string> laws = names_in_order(rows, &simulation::CompareRow::controller);
-  const auto [error_best, error_groups] = best_counts(rows, &simulation::CompareRow::controller, rms_error);
-  const auto [moment_best, moment_groups] = best_counts(rows, &simulation::CompareRow::controller, peak_moment);
-  const auto [effort_best, effort_groups] = best_counts(rows, &simulation::CompareRow::controller, rms_moment);
+  const BestCounts error = best_counts(rows, &simulation::CompareRow::controller, rms_error);
+  const BestCounts moment = best_counts(rows, &simulation::CompareRow::controller, peak_moment);
+  const BestCounts effort = best_counts(rows, &simulation::CompareRow::controller, rms_moment);
   std::map<std::string, int> tracked_runs, runs;
   for (const simulation::CompareRow& r : rows) {
     ++runs[r.controller];
@@ -181,14 +202,16 @@ void add_controller_answers(const std::vector<simulation::CompareRow>& rows, Rep
   }
   writer.paragraph(
       "Each controller flown with the gains its own tuning found (`aerobat tune`, the same cost and the same "
-      "training scenarios for both; docs/tuning.md) on scenarios the tuning did not see. Tracked: " + flown +
-      ". Of the " + std::to_string(error_groups) + " groups in which both tracked, the lower RMS position error "
-      "came from: " + tally(laws, error_best) + "; the lower peak moment (of " + std::to_string(moment_groups) +
-      "): " + tally(laws, moment_best) + "; the lower RMS moment (of " + std::to_string(effort_groups) +
-      "): " + tally(laws, effort_best) + ". Runs not tracked: " +
-      untracked_text(rows, &simulation::CompareRow::controller) +
-      ". The LQR states no Lyapunov function for the nonlinear loop; the back-stepping controller's holds "
-      "on the simple model only (docs/control.md), so its finite-section rows are as empirical as the LQR's.");
+      "training scenarios for both; docs/tuning.md) on scenarios other than the training ones: the held-out "
+      "segments and the thesis's scenarios, of which two training segments are excerpts, so these are not "
+      "unseen in the strict sense. Tracked: " + flown + ". Over the groups in which both tracked, the law "
+      "alone with the lower figure, or a tie (within a millionth), counted: RMS position error, " +
+      tally(laws, error) + "; peak moment, " + tally(laws, moment) + "; RMS moment, " + tally(laws, effort) +
+      ". Runs not tracked: " + untracked_text(rows, &simulation::CompareRow::controller) +
+      ". These hold for these scenarios, plants and options, and for these tunings only (one training set, "
+      "one cost, one budget). The LQR states no Lyapunov function for the nonlinear loop; the back-stepping "
+      "controller's holds on the simple model only (docs/control.md), so its finite-section rows are as "
+      "empirical as the LQR's.");
   writer.table({"answers_controllers", "Back-stepping and LQR on the held-out scenarios",
                 "Errors of the true state; RMS moment and RMS T'' are the control effort the tuning cost weighs. "
                 "'-' for a run that was lost or diverged.",

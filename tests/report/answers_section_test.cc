@@ -58,25 +58,30 @@ void write_metrics(const fs::path& dir, const std::vector<simulation::CompareRow
   io::write_file_atomically((dir / "metrics.csv").string(), simulation::comparison_csv(rows));
 }
 
-TEST_F(AnswersSectionTest, ItsSentencesCountTheBestRuleAndControllerOfEachGroupAndSkipLostRuns) {
+TEST_F(AnswersSectionTest, ItsSentencesCountTheBestRuleAndControllerOfEachGroupWithTiesAndSkipLostRuns) {
   AEROBAT_SKIP_WITHOUT(testing::missing_gnuplot(), "Prerequisites.GnuplotIsInstalled");
   const fs::path answers = dir_ / "answers";
   // Look-up rules: in "a" closest has the least hover acceleration and beta_coordinated the least moment
   // and error; in "b" beta_coordinated has the least of all three; in "c" closest was lost, so the group
-  // does not count and the run is named.
+  // does not count and the run is counted; "d" ties (a part in 1e9) in every figure; "e" does not hover
+  // (no hover acceleration: the group does not count for that figure) and closest has the least of the others.
   write_metrics(answers / "lookups", {run("a", "backstepping", "beta_coordinated", 0.01, 0.02, 30.0),
                                       run("a", "backstepping", "closest", 0.02, 0.03, 10.0),
                                       run("b", "backstepping", "beta_coordinated", 0.01, 0.02, 5.0),
                                       run("b", "backstepping", "closest", 0.02, 0.03, 10.0),
                                       run("c", "backstepping", "beta_coordinated", 0.01, 0.02, 5.0),
-                                      run("c", "backstepping", "closest", 0, 0, 0, true)});
+                                      run("c", "backstepping", "closest", 0, 0, 0, true),
+                                      run("d", "backstepping", "beta_coordinated", 0.01, 0.02, 7.0),
+                                      run("d", "backstepping", "closest", 0.01, 0.02, 7.0 * (1 + 1e-9)),
+                                      run("e", "backstepping", "beta_coordinated", 0.03, 0.02, 0.0),
+                                      run("e", "backstepping", "closest", 0.02, 0.01, 0.0)});
   // Controllers: the LQR has the lower error in "a", the back-stepping controller in "b".
   write_metrics(answers / "controllers" / "backstepping", {run("a", "backstepping", "beta_coordinated", 0.02, 0.02, 1.0),
                                                            run("b", "backstepping", "beta_coordinated", 0.01, 0.02, 1.0)});
   write_metrics(answers / "controllers" / "lqr", {run("a", "lqr", "beta_coordinated", 0.01, 0.03, 1.0),
                                                   run("b", "lqr", "beta_coordinated", 0.03, 0.03, 1.0)});
   const AnswersResults results = read_answers(answers.string());
-  ASSERT_EQ(results.lookups.size(), 6u);
+  ASSERT_EQ(results.lookups.size(), 10u);
   ASSERT_EQ(results.controllers.size(), 4u);
   EXPECT_TRUE(results.campaigns.empty());
   const fs::path out = dir_ / "report";
@@ -86,15 +91,17 @@ TEST_F(AnswersSectionTest, ItsSentencesCountTheBestRuleAndControllerOfEachGroupA
     writer.commit();
   }
   const std::string index = read_text(out / "index.md");
-  EXPECT_NE(index.find("Of the 2 groups (scenario, plant, premise, option) in which every rule tracked, the lowest "
-                       "peak angular acceleration in hover came from: beta_coordinated 1, closest 1"),
+  EXPECT_NE(index.find("peak angular acceleration in hover (groups whose trajectory hovers), of 3 groups: "
+                       "beta_coordinated 1, closest 1, tied 1"),
             std::string::npos)
       << index;
-  EXPECT_NE(index.find("the lowest peak moment (of 2): beta_coordinated 2, closest 0"), std::string::npos) << index;
-  EXPECT_NE(index.find("Runs not tracked: beta_coordinated 0 of 3, closest 1 of 3 (1 lost)"), std::string::npos) << index;
+  EXPECT_NE(index.find("peak moment, of 4 groups: beta_coordinated 2, closest 1, tied 1"), std::string::npos) << index;
+  EXPECT_NE(index.find("RMS position error, of 4 groups: beta_coordinated 2, closest 1, tied 1"), std::string::npos)
+      << index;
+  EXPECT_NE(index.find("Runs not tracked: beta_coordinated 0 of 5, closest 1 of 5 (1 lost)"), std::string::npos) << index;
   EXPECT_NE(index.find("Tracked: backstepping 2 of 2, lqr 2 of 2"), std::string::npos) << index;
-  EXPECT_NE(index.find("the lower RMS position error came from: backstepping 1, lqr 1"), std::string::npos) << index;
-  EXPECT_NE(index.find("the lower peak moment (of 2): backstepping 2, lqr 0"), std::string::npos) << index;
+  EXPECT_NE(index.find("RMS position error, of 2 groups: backstepping 1, lqr 1, tied 0"), std::string::npos) << index;
+  EXPECT_NE(index.find("peak moment, of 2 groups: backstepping 2, lqr 0, tied 0"), std::string::npos) << index;
   // The lost run's measured cells are '-', never its numbers.
   const std::string table = read_text(out / "answers_lookups.csv");
   EXPECT_NE(table.find("c,simple,net,nominal,closest,lost,-,-,-,-"), std::string::npos) << table;
