@@ -125,6 +125,19 @@ void VariantGrid::validate() const {
 
 std::vector<CompareCase> expand_variants(const std::vector<CompareCase>& cases, const VariantGrid& grid) {
   grid.validate();
+  // The gain scans change back-stepping gains: under another law they would tag identical runs.
+  for (const CompareCase& c : cases) {
+    if (c.scenario.controller_law == control::ControllerLaw::kBackstepping) continue;
+    for (const auto& [values, field] : {std::pair{&grid.angular_acceleration_gain, "angular_acceleration_gain"},
+                                        std::pair{&grid.k_psi_scale, "k_psi_scale"}, std::pair{&grid.c_psi_scale, "c_psi_scale"}}) {
+      if (!values->empty()) {
+        throw InputError(c.scenario.source_file, 0, field,
+                         std::string("scans a gain of the backstepping controller, but this scenario flies ") +
+                             control::to_string(c.scenario.controller_law),
+                         c.scenario.name);
+      }
+    }
+  }
   // One dimension at a time: each non-empty list multiplies the cases so far.
   using Apply = void (*)(CompareCase&, double);
   const std::tuple<const std::vector<double>*, const char*, Apply> dimensions[] = {
@@ -311,6 +324,9 @@ const NumberColumn kNumberColumns[] = {
      [](CompareRow& r, double v) { r.summary.infeasible_lookup_s = v; }},
     {"fallback_lookup_s", false, true, [](const CompareRow& r) { return static_cast<double>(r.summary.fallback_steps) * r.dt_s; },
      [](CompareRow& r, double v) { r.summary.fallback_steps = r.dt_s > 0 ? std::lround(v / r.dt_s) : 0; }},
+    {"unconverged_lookup_s", false, true,
+     [](const CompareRow& r) { return static_cast<double>(r.summary.unconverged_lookup_steps) * r.dt_s; },
+     [](CompareRow& r, double v) { r.summary.unconverged_lookup_steps = r.dt_s > 0 ? std::lround(v / r.dt_s) : 0; }},
     {"lyapunov_increases", true, true, [](const CompareRow& r) { return static_cast<double>(r.summary.lyapunov_increases); },
      [](CompareRow& r, double v) { r.summary.lyapunov_increases = std::lround(v); }},
 };

@@ -509,7 +509,8 @@ Outcome classify(const RunSummary& s) {
     case Termination::kLost: return Outcome::kLost;
     case Termination::kCompleted: break;
   }
-  const bool tracked = s.rms_position_error_after_transient_m <= OutcomeThresholds::get(s.thresholds.tracked_rms_position_m) &&
+  // A run flown on a look-up that did not converge tracked no solution of the force balance at those steps.
+  const bool tracked = s.unconverged_lookup_steps == 0 && s.rms_position_error_after_transient_m <= OutcomeThresholds::get(s.thresholds.tracked_rms_position_m) &&
                        s.max_attitude_error_after_transient_rad * (180.0 / math::kPi) <=
                            OutcomeThresholds::get(s.thresholds.tracked_max_attitude_deg);
   return tracked ? Outcome::kTracked : Outcome::kDegraded;
@@ -646,6 +647,7 @@ RunSummary run_scenario(const Scenario& sc, const ScenarioModels& models, const 
     previous_V = r.control.lyapunov;
     sum.infeasible_steps += !r.control.lookup.feasible;
     sum.fallback_steps += r.control.lookup.fallback;
+    sum.unconverged_lookup_steps += !r.control.lookup.converged;
     if (log && (step++ % sc.log_every) == 0) write_row(*log, r, sc.log_measured);
   });
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -95,6 +95,23 @@ TEST_F(CampaignFiles, MetricsReadBackWriteTheSameTable) {
   EXPECT_EQ(comparison_csv(back), csv);
 }
 
+TEST(Compare, AGainScanOfTheBacksteppingControllerRefusesAnLqrScenarioNamingTheList) {
+  const auto cases = expand_comparison({short_hover("law: lqr")}, {}, {PlantKind::kSimple}, {}, {CompareOption::kNominal}, {});
+  VariantGrid grid;
+  grid.k_psi_scale = {0.5, 2.0};
+  try {
+    expand_variants(cases, grid);
+    FAIL() << "scanned k_psi of an LQR";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("k_psi_scale"), std::string::npos) << what;
+    EXPECT_NE(what.find("lqr"), std::string::npos) << what;
+  }
+  VariantGrid inertia;
+  inertia.inertia_scale = {1.0, 2.0};
+  EXPECT_EQ(expand_variants(cases, inertia).size(), 2u) << "the aircraft's variants apply to either law";
+}
+
 TEST(Compare, ResultsDoNotDependOnTheThreadCount) {
   const auto cases = expand_comparison({short_hover()}, {}, {PlantKind::kSimple, PlantKind::kFiniteSection},
                                        {dynamics::MomentPremise::kNet, dynamics::MomentPremise::kAirframeUnmodelled},

@@ -78,6 +78,8 @@ struct VariantGrid {
 };
 /// Every case crossed with every combination of the grid's lists, in the order of the fields. A case's
 /// tag names the values the grid set (e.g. "J3.cg-0.02.ga0.5"), so labels stay unique.
+/// @throws InputError if a list is out of range, or if a back-stepping gain scan (angular_acceleration_gain,
+///         k_psi_scale, c_psi_scale) meets a case flown by another law (naming the scenario file and list).
 std::vector<CompareCase> expand_variants(const std::vector<CompareCase>& cases, const VariantGrid& grid);
 
 /// "<scenario>.<lookup>.<plant>.<moment>.<option>[.<tag>]": a run's name, and the file stem of its log.

@@ -170,6 +170,9 @@ struct RunSummary {
   /// Lyapunov function (Controller::states_lyapunov: the LQR).
   long lyapunov_increases = 0;
   long infeasible_steps = 0, fallback_steps = 0;
+  /// Steps whose look-up did not meet its tolerance (LookupResult::converged false): the controller then
+  /// tracked an attitude that is not a solution, so such a run is at best degraded (classify).
+  long unconverged_lookup_steps = 0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
 };
