@@ -245,6 +245,36 @@ std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const Monte
   return runs;
 }
 
+namespace {
+
+/// The controller that flies, as the scenario holds it after any gains applied over its file (a tuned-gains
+/// file, `--gains`): the law and every parameter of it, to the last bit.
+std::string controller_text(const Scenario& s) {
+  std::string text = std::string("controller=") + control::to_string(s.controller_law);
+  const auto add = [&](const char* key, double v) { text += std::string(";") + key + "=" + g17(v); };
+  if (s.controller_law == control::ControllerLaw::kLqr) {
+    const control::LqrWeights& w = s.lqr_weights;
+    for (const auto& [key, v] : {std::pair<const char*, double>{"position_m", w.position_m}, {"velocity_mps", w.velocity_mps},
+                                 {"attitude_rad", w.attitude_rad}, {"rate_radps", w.rate_radps}, {"thrust_N", w.thrust_N},
+                                 {"thrust_rate_Nps", w.thrust_rate_Nps}, {"thrust_ddot_Nps2", w.thrust_ddot_Nps2},
+                                 {"moment_Nm", w.moment_Nm}}) {
+      add(key, v);
+    }
+  } else {
+    const control::ControllerGains& g = s.gains;
+    for (const auto& [key, v] : {std::pair<const char*, double>{"position_frequency_radps", g.position_frequency_radps},
+                                 {"position_damping", g.position_damping}, {"k_psi", g.k_psi}, {"c_psi", g.c_psi},
+                                 {"k_eta", g.k_eta}, {"k_T", g.k_T}, {"c_T", g.c_T}, {"k_zeta", g.k_zeta},
+                                 {"angular_acceleration_gain", g.angular_acceleration_gain}}) {
+      add(key, v);
+    }
+    text += std::string(";moment_feedforward=") + (s.moment_feedforward ? "true" : "false");
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec) {
   std::string scenario_text;
   if (!scenario.source_file.empty()) {
@@ -253,7 +283,10 @@ std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec) {
     os << in.rdbuf();
     scenario_text = os.str();
   }
-  return io::hex16(io::fnv1a_64(spec_text(scenario, spec) + "\n" + scenario_text + "\n" + AEROBAT_VERSION));
+  // The controller as flown, not only the file: gains applied over the file (a tuned-gains file) make
+  // another campaign, which merge and resume then refuse to mix with this one.
+  return io::hex16(io::fnv1a_64(spec_text(scenario, spec) + "\n" + scenario_text + "\n" + controller_text(scenario) +
+                                "\n" + AEROBAT_VERSION));
 }
 
 std::string runs_csv(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,

@@ -78,7 +78,8 @@ MonteCarloRun draw_run(const MonteCarloSpec& spec, std::size_t index);
 std::vector<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloSpec& spec, Shard shard,
                                            unsigned threads, const ProgressCallback& progress = {});
 
-/// A fingerprint of everything that decides the campaign's results (spec, scenario file text, version):
+/// A fingerprint of everything that decides the campaign's results (spec, scenario file text, the
+/// controller's law and parameters as flown, e.g. with a tuned-gains file applied, version):
 /// shards of one campaign carry the same one, and merge refuses to mix campaigns.
 std::string campaign_id(const Scenario& scenario, const MonteCarloSpec& spec);
 
