@@ -246,7 +246,8 @@ TEST(ClosestLookup, AThrustBeyondItsBoundIsFlaggedNotSilent) {
   hover.force_I_N.value = Eigen::Vector3d(0, 0, -weight_N());
   ClosestLookup bounded(0.5 * weight_N());
   const LookupResult L = bounded.lookup(hover, model());
-  EXPECT_FALSE(L.feasible && L.converged);
+  EXPECT_FALSE(L.feasible);
+  EXPECT_FALSE(L.converged) << "the force balance is not met, so no root was found";
   EXPECT_LE(L.T_d, 0.5 * weight_N() + 1e-12);
   EXPECT_TRUE(L.R_d.allFinite());
   // In slow flight the optimum's thrust (about 1.1 N on this request) above a bound of 0.95 N: the

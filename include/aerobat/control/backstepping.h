@@ -50,7 +50,7 @@ class BacksteppingController final : public Controller {
   BacksteppingController(const BacksteppingController& other);
 
   ControllerOutput compute(const TrajectorySample& reference, const ControllerInput& input) override;
-  std::string name() const override { return "backstepping"; }
+  std::string name() const override { return to_string(ControllerLaw::kBackstepping); }
   bool states_lyapunov() const override { return true; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<BacksteppingController>(*this); }
 

@@ -188,7 +188,7 @@ class LqrController final : public Controller {
   LookupResult lookup_only(const TrajectorySample& reference, const ControllerInput& input) const override;
   /// lookup_only at the identity attitude.
   LookupResult nominal(const TrajectorySample& reference) const { return lookup_only(reference, ControllerInput{}); }
-  std::string name() const override { return "lqr"; }
+  std::string name() const override { return to_string(ControllerLaw::kLqr); }
   bool states_lyapunov() const override { return false; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<LqrController>(*this); }
 
