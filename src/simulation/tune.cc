@@ -222,11 +222,15 @@ std::vector<TuneRun> TuneProblem::fly(const std::vector<double>& values, unsigne
   return runs;
 }
 
-double TuneProblem::cost(const std::vector<double>& values, unsigned threads) const {
-  const std::vector<TuneRun> runs = fly(values, threads);
+double mean_cost(const std::vector<TuneRun>& runs) {
+  AEROBAT_ASSERT(!runs.empty(), "mean_cost of no runs");
   double sum = 0.0;
   for (const TuneRun& r : runs) sum += r.cost.value;  // in scenario order, whatever the thread count
   return sum / static_cast<double>(runs.size());
+}
+
+double TuneProblem::cost(const std::vector<double>& values, unsigned threads) const {
+  return mean_cost(fly(values, threads));
 }
 
 std::string tune_inputs_id(const TuneProblem& problem, const TuneSpec& spec) {
@@ -301,7 +305,15 @@ void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n,
       throw InputError(journal.path, number, "", "expected " + std::to_string(n + 1) + " numbers (the log-gains and the cost)",
                        std::to_string(values.size()) + " numbers");
     }
-    journal.cached[key_of(values.data(), n)] = values[n];
+    // The search never evaluates a point twice (SearchState::memory), so a point written twice is an
+    // edited or merged journal; with two costs, which one a replay took would depend on the line order.
+    const auto [it, inserted] = journal.cached.emplace(key_of(values.data(), n), values[n]);
+    if (!inserted && std::memcmp(&it->second, &values[n], sizeof(double)) != 0) {
+      throw InputError(journal.path, number, "",
+                       "holds this parameter vector twice with different costs (" + hex_float(it->second) +
+                           " on an earlier line): delete the journal or give another --journal",
+                       hex_float(values[n]));
+    }
     journal.lines.push_back(entry);
   }
   if (static_cast<int>(journal.lines.size()) > budget + 1) {
@@ -374,17 +386,29 @@ double objective(unsigned n, const double* x, double* gradient, void* data) {
   }
 }
 
-const char* result_text(nlopt_result r) {
-  switch (r) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "stop value reached";
-    case NLOPT_FTOL_REACHED: return "cost tolerance reached";
-    case NLOPT_XTOL_REACHED: return "log-gain tolerance reached";
-    case NLOPT_MAXEVAL_REACHED: return "evaluation budget used";
-    case NLOPT_MAXTIME_REACHED: return "time limit reached";
-    case NLOPT_ROUNDOFF_LIMITED: return "limited by rounding";
-    default: return "failed";
-  }
+/// NLopt's results that end a search with a result (tune.h, tune_stop_reasons), with their texts.
+const std::pair<nlopt_result, const char*> kStopReasons[] = {
+    {NLOPT_SUCCESS, "success"},
+    {NLOPT_STOPVAL_REACHED, "stop value reached"},
+    {NLOPT_FTOL_REACHED, "cost tolerance reached"},
+    {NLOPT_XTOL_REACHED, "log-gain tolerance reached"},
+    {NLOPT_MAXEVAL_REACHED, "evaluation budget used"},
+    {NLOPT_MAXTIME_REACHED, "time limit reached"},
+    {NLOPT_ROUNDOFF_LIMITED, "limited by rounding"},
+};
+
+/// NLopt's name of a result ("NLOPT_FAILURE (-1)").
+std::string nlopt_code(nlopt_result r) {
+  const char* name = nlopt_result_to_string(r);
+  return std::string("NLOPT_") + (name ? name : "UNKNOWN") + " (" + std::to_string(static_cast<int>(r)) + ")";
+}
+
+/// @throws NumericalError naming the call and NLopt's result if `r` is a failure.
+void check_nlopt(nlopt_opt opt, const char* call, nlopt_result r) {
+  if (r >= 0) return;
+  const char* message = opt ? nlopt_get_errmsg(opt) : nullptr;
+  throw NumericalError(std::string("tune: NLopt's ") + call + " failed with " + nlopt_code(r) +
+                       (message ? std::string(": ") + message : std::string()));
 }
 
 }  // namespace
@@ -421,29 +445,59 @@ TuneResult tune(const TuneProblem& problem, const TuneSpec& spec, const std::str
 
   nlopt_srand(spec.seed);
   st.opt = nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(n));
-  AEROBAT_ASSERT(st.opt, "nlopt_create failed");
+  if (!st.opt) throw NumericalError("tune: NLopt's nlopt_create failed (out of memory)");
   struct Free {
     nlopt_opt o;
     ~Free() { nlopt_destroy(o); }
   } free_opt{st.opt};
-  nlopt_set_lower_bounds(st.opt, lower.data());
-  nlopt_set_upper_bounds(st.opt, upper.data());
-  nlopt_set_initial_step(st.opt, step.data());
-  nlopt_set_xtol_abs1(st.opt, kLogGainTolerance);
-  nlopt_set_maxeval(st.opt, spec.budget);
-  nlopt_set_min_objective(st.opt, objective, &st);
+  check_nlopt(st.opt, "nlopt_set_lower_bounds", nlopt_set_lower_bounds(st.opt, lower.data()));
+  check_nlopt(st.opt, "nlopt_set_upper_bounds", nlopt_set_upper_bounds(st.opt, upper.data()));
+  check_nlopt(st.opt, "nlopt_set_initial_step", nlopt_set_initial_step(st.opt, step.data()));
+  check_nlopt(st.opt, "nlopt_set_xtol_abs1", nlopt_set_xtol_abs1(st.opt, kLogGainTolerance));
+  check_nlopt(st.opt, "nlopt_set_maxeval", nlopt_set_maxeval(st.opt, spec.budget));
+  check_nlopt(st.opt, "nlopt_set_min_objective", nlopt_set_min_objective(st.opt, objective, &st));
   double nlopt_best = result.cost_before;
   const nlopt_result r = nlopt_optimize(st.opt, x.data(), &nlopt_best);
-  if (st.error) std::rethrow_exception(st.error);
-  // The result is the lowest cost evaluated (the start's if nothing was lower), whatever NLopt reports:
-  // a method that stops on a failure of its own still leaves its evaluations.
+  if (st.error) std::rethrow_exception(st.error);  // the objective's own error (NLOPT_FORCED_STOP)
+  // A failure (invalid arguments, out of memory, a failure of the method) is an error, not a result:
+  // no gains file may claim a search that did not run. NLOPT_ROUNDOFF_LIMITED is a stop (tune.h).
+  if (r != NLOPT_ROUNDOFF_LIMITED) check_nlopt(st.opt, "nlopt_optimize", r);
+  // The result is the lowest cost evaluated (the start's if nothing was lower), whatever NLopt reports.
   result.tuned.resize(n);
   for (std::size_t i = 0; i < n; ++i) result.tuned[i] = problem.start()[i] * std::exp(st.best_x[i]);
   result.cost_after = st.best_cost;
   result.evaluations = st.evaluations;
   result.replayed = st.replayed;
-  result.stop_reason = result_text(r);
+  for (const auto& [code, text] : kStopReasons) {
+    if (code == r) result.stop_reason = text;
+  }
+  AEROBAT_ASSERT(!result.stop_reason.empty(), "tune: no stop reason for " << nlopt_code(r));
   return result;
+}
+
+const std::vector<std::string>& tune_stop_reasons() {
+  static const std::vector<std::string> reasons = [] {
+    std::vector<std::string> v;
+    for (const auto& [code, text] : kStopReasons) v.push_back(text);
+    return v;
+  }();
+  return reasons;
+}
+
+void check_costs_reproduce(const TuneResult& result, const std::vector<TuneRun>& start_runs,
+                           const std::vector<TuneRun>& tuned_runs, const std::string& journal_path) {
+  const std::pair<const char*, std::pair<double, double>> costs[] = {
+      {"cost_before", {result.cost_before, mean_cost(start_runs)}},
+      {"cost_after", {result.cost_after, mean_cost(tuned_runs)}}};
+  for (const auto& [field, pair] : costs) {
+    const auto [searched, flown] = pair;
+    if (std::memcmp(&searched, &flown, sizeof(double)) != 0) {
+      throw InputError(journal_path, 0, field,
+                       "the journal's costs are not what this build computes: delete it or give another --journal "
+                       "(this build flies " + g17(flown) + ")",
+                       g17(searched));
+    }
+  }
 }
 
 // --- The tuned-gains file ----------------------------------------------------------------------------
@@ -460,6 +514,7 @@ std::string tuned_gains_yaml(const TunedGains& g) {
   os << "cost_before: " << g17(g.cost_before) << "\n"
      << "cost_after: " << g17(g.cost_after) << "\n"
      << "evaluations: " << g.evaluations << "\n"
+     << "stop_reason: " << quoted(g.stop_reason) << "\n"
      << "seed: " << g.seed << "\n"
      << "inputs: " << quoted(g.inputs_id) << "\n"
      << "training:\n";
@@ -473,8 +528,8 @@ std::string tuned_gains_yaml(const TunedGains& g) {
 TunedGains parse_tuned_gains(const std::string& text, const std::string& source) {
   const YAML::Node root = yaml::load_document(text, source, "tuned_gains", "a tuned-gains file");
   const yaml::Field top(root, "", source);
-  const yaml::Map m(top, {"tuned_gains", "controller", "gains", "cost_before", "cost_after", "evaluations", "seed",
-                          "inputs", "training", "command"});
+  const yaml::Map m(top, {"tuned_gains", "controller", "gains", "cost_before", "cost_after", "evaluations",
+                          "stop_reason", "seed", "inputs", "training", "command"});
   yaml::integer(m.required("tuned_gains"), kGainsFileVersion, kGainsFileVersion);
   TunedGains g;
   g.law = yaml::choice(m.required("controller"), control::controller_law_names(), "controller law");
@@ -486,6 +541,14 @@ TunedGains parse_tuned_gains(const std::string& text, const std::string& source)
   g.cost_before = yaml::finite(m.required("cost_before"));
   g.cost_after = yaml::finite(m.required("cost_after"));
   g.evaluations = yaml::integer(m.required("evaluations"), 0, kMaxTuneBudget + 1);
+  {
+    const yaml::Field f = m.required("stop_reason");
+    g.stop_reason = yaml::name(f);
+    const std::vector<std::string>& reasons = tune_stop_reasons();
+    if (std::find(reasons.begin(), reasons.end(), g.stop_reason) == reasons.end()) {
+      f.fail("unknown stop reason; " + yaml::suggest(g.stop_reason, reasons));
+    }
+  }
   {
     const yaml::Field f = m.required("seed");
     const std::string& t = yaml::plain_scalar(f, "an unsigned integer");
@@ -500,12 +563,58 @@ TunedGains parse_tuned_gains(const std::string& text, const std::string& source)
     g.training.push_back({yaml::name(t.required("file")), yaml::name(t.required("fingerprint"))});
   }
   g.command = yaml::name(m.required("command"));
+  g.source = source;
   return g;
 }
 
 TunedGains read_tuned_gains(const std::string& path) { return parse_tuned_gains(yaml::read_text_file(path), path); }
 
+namespace {
+
+/// A parameter's value as the scenario wrote it: 15 significant digits, which read a decimal of up to
+/// 15 digits back as written through the LQR attitude's degrees -> radians -> degrees.
+std::string as_written(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.15g", v);
+  return buffer;
+}
+
+/// The scenario's parameters of `other` (the law a gains file switches away from) that differ from
+/// the defaults, each as its scenario key and value: what the switch would leave doing nothing.
+std::vector<std::pair<std::string, std::string>> set_parameters_of(control::ControllerLaw other,
+                                                                    const Scenario& scenario) {
+  Scenario defaults;
+  defaults.gains = control::ControllerGains{};
+  defaults.lqr_weights = control::LqrWeights{};
+  std::vector<std::pair<std::string, std::string>> set;
+  const std::string prefix = other == control::ControllerLaw::kLqr ? "controller.lqr." : "controller.";
+  for (const TunedParameter& p : tuned_parameters(other)) {
+    if (p.get(scenario) != p.get(defaults)) set.emplace_back(prefix + p.key, as_written(p.get(scenario)));
+  }
+  if (other == control::ControllerLaw::kBackstepping) {
+    const double gain = scenario.gains.angular_acceleration_gain;
+    if (gain != control::ControllerGains{}.angular_acceleration_gain) {
+      set.emplace_back("controller.angular_acceleration_gain", as_written(gain));
+    }
+    if (scenario.moment_feedforward) set.emplace_back("controller.moment_feedforward", "true");
+  }
+  return set;
+}
+
+}  // namespace
+
 void apply_tuned_gains(const TunedGains& gains, Scenario& scenario) {
+  const control::ControllerLaw other =
+      gains.law == control::ControllerLaw::kLqr ? control::ControllerLaw::kBackstepping : control::ControllerLaw::kLqr;
+  const auto set = set_parameters_of(other, scenario);
+  if (!set.empty()) {
+    const std::string file = gains.source.empty() ? std::string("the gains file") : gains.source;
+    throw InputError(scenario.source_file, 0, set.front().first,
+                     std::string("is a parameter of the ") + control::to_string(other) + " controller, which " + file +
+                         " (controller: " + control::to_string(gains.law) +
+                         ") would leave doing nothing: remove it from the scenario or give a gains file of that law",
+                     set.front().second);
+  }
   set_parameter_values(scenario, gains.law, gains.values);
 }
 

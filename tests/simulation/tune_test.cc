@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -237,6 +239,7 @@ TEST_F(Tune, GainsFileRoundTripsExactly) {
     g.cost_before = 0.123456789012345678;
     g.cost_after = 0.1 / 3.0;
     g.evaluations = 17;
+    g.stop_reason = "evaluation budget used";
     g.seed = 18446744073709551615ull;
     g.training = {{"data/scenarios/tuning/a.yaml", "0123456789abcdef"}, {"b \"quoted\".yaml", "fedcba9876543210"}};
     g.inputs_id = "00000000deadbeef";
@@ -247,6 +250,7 @@ TEST_F(Tune, GainsFileRoundTripsExactly) {
     EXPECT_EQ(back.cost_before, g.cost_before);
     EXPECT_EQ(back.cost_after, g.cost_after);
     EXPECT_EQ(back.evaluations, g.evaluations);
+    EXPECT_EQ(back.stop_reason, g.stop_reason);
     EXPECT_EQ(back.seed, g.seed);
     ASSERT_EQ(back.training.size(), 2u);
     EXPECT_EQ(back.training[1].file, g.training[1].file);
@@ -262,6 +266,136 @@ TEST_F(Tune, GainsFileRoundTripsExactly) {
     // Exact but for the LQR's attitude, kept in radians and read back in degrees (a rounding each way).
     for (std::size_t i = 0; i < applied.size(); ++i) EXPECT_DOUBLE_EQ(applied[i], g.values[i]) << tuned_parameters(law)[i].key;
   }
+}
+
+TEST_F(Tune, EveryStopReasonRoundTripsAndAnotherIsRefused) {
+  TunedGains g;
+  g.values = parameter_values(parse_scenario(short_hover_text(), path("s.yaml")), control::ControllerLaw::kBackstepping);
+  g.training = {{"a.yaml", "0123456789abcdef"}};
+  g.inputs_id = "00000000deadbeef";
+  g.command = "aerobat tune a.yaml --controller backstepping -o g.yaml";
+  for (const std::string& reason : tune_stop_reasons()) {
+    g.stop_reason = reason;
+    EXPECT_EQ(parse_tuned_gains(tuned_gains_yaml(g), "g.yaml").stop_reason, reason);
+  }
+  g.stop_reason = "converged";
+  try {
+    parse_tuned_gains(tuned_gains_yaml(g), "g.yaml");
+    FAIL() << "an unknown stop reason was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "stop_reason");
+    EXPECT_EQ(e.value(), "\"converged\"");  // as written, quoted
+  }
+}
+
+TEST_F(Tune, SearchRecordsWhyItStopped) {
+  const TuneProblem problem = short_problem();
+  TuneSpec spec;
+  spec.budget = 3;  // fewer than BOBYQA's 2n + 1 = 17 interpolation points
+  EXPECT_EQ(tune(problem, spec).stop_reason, "evaluation budget used");
+}
+
+/// The journal's lines with the cost of evaluation `index` (0: the start) moved one bit up.
+std::string with_cost_one_bit_up(const std::string& journal, std::size_t index) {
+  std::vector<std::string> lines = lines_of(journal);
+  std::string& line = lines.at(index + 1);
+  const std::size_t at = line.rfind(' ') + 1;
+  const double cost = std::strtod(line.c_str() + at, nullptr);
+  char text[40];
+  std::snprintf(text, sizeof text, "%a", std::nextafter(cost, 2.0 * cost));
+  line = line.substr(0, at) + text;
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+TEST_F(Tune, AJournalWhoseCostsThisBuildDoesNotComputeFailsTheReproductionCheck) {
+  const TuneProblem problem = short_problem();
+  TuneSpec spec;
+  spec.budget = 3;
+  spec.threads = 1;
+  const TuneResult honest = tune(problem, spec, path("j.journal"));
+  // An honest journal passes: its costs are what this build flies.
+  EXPECT_NO_THROW(check_costs_reproduce(honest, problem.fly(honest.start, 1), problem.fly(honest.tuned, 1), path("j.journal")));
+  // The start's cost one bit off, as a build of other physics would have written it.
+  const std::string edited = with_cost_one_bit_up(read_text(path("j.journal")), 0);
+  std::ofstream(path("j.journal")) << edited;
+  const TuneResult replayed = tune(problem, spec, path("j.journal"));
+  ASSERT_EQ(replayed.replayed, replayed.evaluations);  // the inputs id cannot tell: every cost replayed
+  try {
+    check_costs_reproduce(replayed, problem.fly(replayed.start, 1), problem.fly(replayed.tuned, 1), path("j.journal"));
+    FAIL() << "a journal's edited cost passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path("j.journal"));
+    EXPECT_EQ(e.field(), "cost_before");
+    EXPECT_NE(std::string(e.what()).find("not what this build computes"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+TEST_F(Tune, AJournalWithOnePointAtTwoCostsIsRefused) {
+  const TuneProblem problem = short_problem();
+  TuneSpec spec;
+  spec.budget = 3;
+  tune(problem, spec, path("j.journal"));
+  const std::vector<std::string> lines = lines_of(read_text(path("j.journal")));
+  ASSERT_GE(lines.size(), 3u);
+  // The start's line again (the same point, the same cost) is harmless; with another cost it is not.
+  std::ofstream(path("same.journal")) << read_text(path("j.journal")) << lines[1] << "\n";
+  EXPECT_NO_THROW(tune(problem, spec, path("same.journal")));
+  const std::string other_cost = with_cost_one_bit_up(read_text(path("j.journal")) + lines[1] + "\n", lines.size() - 1);
+  std::ofstream(path("two.journal")) << other_cost;
+  try {
+    tune(problem, spec, path("two.journal"));
+    FAIL() << "a point with two costs was replayed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path("two.journal"));
+    EXPECT_EQ(e.line(), static_cast<int>(lines.size()) + 1);  // the header is line 1
+    EXPECT_NE(std::string(e.what()).find("twice with different costs"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Tune, GainsOfOneLawOverAScenarioSettingTheOthersParametersAreRefused) {
+  TunedGains lqr;
+  lqr.law = control::ControllerLaw::kLqr;
+  lqr.values = parameter_values(parse_scenario(short_hover_text(), path("s.yaml")), lqr.law);
+  lqr.source = "lqr_gains.yaml";
+  TunedGains backstepping;
+  backstepping.values = parameter_values(parse_scenario(short_hover_text(), path("s.yaml")), backstepping.law);
+  backstepping.source = "bs_gains.yaml";
+  struct Case {
+    const char* controller;
+    const TunedGains* gains;
+    const char* key;
+    const char* value;
+  };
+  const Case cases[] = {
+      {"controller:\n  k_eta: 30\n", &lqr, "controller.k_eta", "30"},
+      {"controller:\n  angular_acceleration_gain: 0.5\n", &lqr, "controller.angular_acceleration_gain", "0.5"},
+      {"controller:\n  moment_feedforward: true\n", &lqr, "controller.moment_feedforward", "true"},
+      {"controller:\n  law: lqr\n  lqr: {attitude_deg: 30}\n", &backstepping, "controller.lqr.attitude_deg", "30"},
+  };
+  for (const Case& c : cases) {
+    Scenario s = parse_scenario(short_hover_text() + c.controller, path("scenario.yaml"));
+    try {
+      apply_tuned_gains(*c.gains, s);
+      ADD_FAILURE() << c.key << " was left doing nothing";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.file(), path("scenario.yaml"));
+      EXPECT_EQ(e.field(), c.key);
+      EXPECT_EQ(e.value(), c.value);
+      EXPECT_NE(what.find(c.gains->source), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos);
+    }
+  }
+  // The file's own law's parameters it replaces, and the defaults of the other law, pass.
+  Scenario own = parse_scenario(short_hover_text() + "controller:\n  k_eta: 30\n  moment_feedforward: true\n", path("own.yaml"));
+  EXPECT_NO_THROW(apply_tuned_gains(backstepping, own));
+  EXPECT_EQ(own.gains.k_eta, backstepping.values[4]);
+  Scenario plain = parse_scenario(short_hover_text(), path("plain.yaml"));
+  EXPECT_NO_THROW(apply_tuned_gains(lqr, plain));
+  EXPECT_EQ(plain.controller_law, control::ControllerLaw::kLqr);
 }
 
 TEST_F(Tune, GainsFileWithAnUnknownKeyIsRefusedInOneLine) {

@@ -73,6 +73,20 @@ int run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
 
   const auto start = std::chrono::steady_clock::now();
   const simulation::TuneProblem problem(training, a.spec.law);
+  {
+    // Before the search, not after it: a scenario that sets the other law's parameters would fly
+    // without them (apply_tuned_gains's refusal, here with the start's values).
+    simulation::TunedGains probe;
+    probe.law = a.spec.law;
+    probe.values = problem.start();
+    probe.source = a.output;
+    for (const auto* set : {&training, &held_out}) {
+      for (const simulation::TuneScenario& t : *set) {
+        simulation::Scenario s = t.scenario;
+        simulation::apply_tuned_gains(probe, s);
+      }
+    }
+  }
   const unsigned threads = simulation::resolve_thread_count(a.spec.threads);
   Progress progress(err, "tune", Progress::stderr_is_terminal());
   const simulation::TuneResult result =
@@ -86,14 +100,19 @@ int run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
   gains.cost_before = result.cost_before;
   gains.cost_after = result.cost_after;
   gains.evaluations = result.evaluations;
+  gains.stop_reason = result.stop_reason;
   gains.seed = a.spec.seed;
   gains.inputs_id = simulation::tune_inputs_id(problem, a.spec);
   for (std::size_t i = 0; i < training.size(); ++i) gains.training.push_back({a.scenarios[i], training[i].fingerprint});
   gains.command = command_line(a, journal);
+  gains.source = a.output;
 
   // The tables: the training set and the held-out set, each with the start and the tuned parameters.
   const std::vector<simulation::TuneRun> train_before = problem.fly(result.start, threads);
   const std::vector<simulation::TuneRun> train_after = problem.fly(result.tuned, threads);
+  // Costs replayed from a journal of another build would pass the inputs id (it holds the version,
+  // not the build): the two figures the file records must be what this build flies.
+  simulation::check_costs_reproduce(result, train_before, train_after, journal);
   std::vector<simulation::Scenario> held_before, held_after;
   for (const simulation::TuneScenario& t : held_out) {
     // Before: the law with the start's parameters; after: with the tuned ones (the gains file applied).

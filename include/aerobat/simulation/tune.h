@@ -117,7 +117,7 @@ class TuneProblem {
   const std::vector<double>& start() const { return start_; }
   /// Every scenario flown with `values`, in scenario order (in parallel on `threads` threads).
   std::vector<TuneRun> fly(const std::vector<double>& values, unsigned threads) const;
-  /// The mean of the runs' costs, summed in scenario order.
+  /// The mean of the runs' costs, summed in scenario order (mean_cost of fly).
   double cost(const std::vector<double>& values, unsigned threads) const;
 
  private:
@@ -128,13 +128,22 @@ class TuneProblem {
   std::vector<double> start_;
 };
 
+/// The mean of a set's run costs, summed in run order: TuneProblem::cost of the runs it flew.
+double mean_cost(const std::vector<TuneRun>& runs);
+
 struct TuneResult {
   std::vector<double> start, tuned;  ///< parameter values, table order
   double cost_before = 0.0, cost_after = 0.0;
   int evaluations = 0;  ///< distinct cost evaluations (the journal's entries)
   int replayed = 0;     ///< of which taken from the journal
+  /// Why NLopt stopped, one of tune_stop_reasons() ("evaluation budget used": not converged).
   std::string stop_reason;
 };
+
+/// The texts of NLopt's non-failure results, as TuneResult::stop_reason and the gains file hold them.
+/// "limited by rounding" (NLOPT_ROUNDOFF_LIMITED) is among them: NLopt documents that the point it
+/// stopped at is typically still useful, and the result is the lowest cost evaluated in any case.
+const std::vector<std::string>& tune_stop_reasons();
 
 /// The fingerprint of everything that decides the search's path: law, budget, seed, the constants of
 /// the search and the cost, each training scenario's name and fingerprint, aerobat's version.
@@ -144,9 +153,20 @@ std::string tune_inputs_id(const TuneProblem& problem, const TuneSpec& spec);
 /// parameters and cost as hexadecimal floats, exact); a journal already there is replayed first, so
 /// rerunning an interrupted search continues it on the same path to the same result.
 /// @throws InputError if the spec is out of range, or the journal is not one of this search's (other
-///         inputs: naming the journal, its inputs id and this search's) or is malformed.
+///         inputs: naming the journal, its inputs id and this search's) or is malformed (a line that is
+///         not the log-gains and a cost, a parameter vector twice with different costs).
+/// @throws NumericalError naming NLopt's result if NLopt refuses a setting or fails (a negative result
+///         but NLOPT_ROUNDOFF_LIMITED, see tune_stop_reasons; no result is returned then).
 TuneResult tune(const TuneProblem& problem, const TuneSpec& spec, const std::string& journal_path = "",
                 const ProgressCallback& progress = {});
+
+/// The check that the journal's costs are this build's: `start_runs` and `tuned_runs` are the training
+/// set flown again with result.start and result.tuned (TuneProblem::fly). The inputs id holds aerobat's
+/// version but not the build, so a rebuilt binary whose physics changed would replay old costs; their
+/// means must equal result.cost_before and result.cost_after bit for bit.
+/// @throws InputError naming the journal, the cost and both values otherwise.
+void check_costs_reproduce(const TuneResult& result, const std::vector<TuneRun>& start_runs,
+                           const std::vector<TuneRun>& tuned_runs, const std::string& journal_path);
 
 /// The before/after table of a set of runs (Markdown): per scenario the outcome, the RMS position
 /// error, the peak and RMS moment, the RMS T'' and the cost; a lost or diverged run's figures are "-".
@@ -163,6 +183,7 @@ struct TunedGains {
   std::vector<double> values;  ///< tuned_parameters(law) order
   double cost_before = 0.0, cost_after = 0.0;
   int evaluations = 0;
+  std::string stop_reason;  ///< TuneResult::stop_reason, one of tune_stop_reasons()
   std::uint64_t seed = 1;
   struct Training {
     std::string file, fingerprint;
@@ -170,6 +191,7 @@ struct TunedGains {
   std::vector<Training> training;
   std::string inputs_id;  ///< tune_inputs_id of the search
   std::string command;    ///< the command line that made it
+  std::string source;     ///< the file it was read from (parse_tuned_gains's source_name), for messages
 };
 
 /// The file's YAML text (docs/tuning.md, "The tuned-gains file"); numbers written to round-trip exactly.
@@ -178,6 +200,10 @@ std::string tuned_gains_yaml(const TunedGains& gains);
 TunedGains parse_tuned_gains(const std::string& text, const std::string& source_name);
 TunedGains read_tuned_gains(const std::string& path);
 /// The file's law and values over the scenario's controller section: the file selects its law.
+/// @throws InputError naming the scenario's file, the key and the gains file if the scenario sets a
+///         parameter of the other law, which the switch would leave doing nothing (the scenario reader's
+///         rule): for an lqr file a back-stepping gain other than ControllerGains{}'s or
+///         moment_feedforward: true; for a backstepping file an LQR maximum other than LqrWeights{}'s.
 void apply_tuned_gains(const TunedGains& gains, Scenario& scenario);
 
 }  // namespace aerobat::simulation
