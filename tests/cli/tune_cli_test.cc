@@ -2,9 +2,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "aerobat/simulation/tune.h"
 #include "test_support.h"
@@ -39,6 +43,30 @@ std::string tiny_hover(const std::string& name) {
          "  dt_s: 0.002\n"
          "  initial_offset_m: [0.1, 0.0, 0.0]\n"
          "  transient_s: 0.5\n";
+}
+
+/// The cells of the table row of `scenario` in the held-out table of tune's output (after its title),
+/// trimmed: scenario, outcome before, outcome after, then each figure before and after.
+std::vector<std::string> held_out_row(const std::string& out, const std::string& scenario) {
+  const std::size_t table = out.find("held-out set:");
+  if (table == std::string::npos) return {};
+  const std::size_t at = out.find("| " + scenario + " |", table);
+  if (at == std::string::npos) return {};
+  std::istringstream row(out.substr(at + 1, out.find('\n', at) - at - 1));
+  std::vector<std::string> cells;
+  std::string cell;
+  while (std::getline(row, cell, '|')) {
+    const std::size_t first = cell.find_first_not_of(' '), last = cell.find_last_not_of(' ');
+    if (first != std::string::npos) cells.push_back(cell.substr(first, last - first + 1));
+  }
+  return cells;
+}
+
+/// A cost as the error message writes it: 17 significant digits.
+std::string g17(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
 class TuneCli : public ::testing::Test {
@@ -92,10 +120,19 @@ TEST_F(TuneCli, TuneWritesAGainsFileThatSimulateAppliesAndRerunningReplaysTheJou
   EXPECT_NE(first.out.find("(0 from the journal)"), std::string::npos) << first.out;
   const simulation::TunedGains gains = simulation::read_tuned_gains(path("gains.yaml"));
   EXPECT_EQ(gains.law, control::ControllerLaw::kBackstepping);
-  EXPECT_LE(gains.cost_after, gains.cost_before);
+  // Six evaluations are fewer than BOBYQA's 17 interpolation points: the budget, not convergence, ends it.
+  EXPECT_EQ(gains.stop_reason, "evaluation budget used");
+  // The first trust-region points improve on the thesis's gains on this hover (a search that moved nothing
+  // would report its start: cost_after == cost_before).
+  EXPECT_LT(gains.cost_after, gains.cost_before);
   ASSERT_EQ(gains.training.size(), 1u);
   EXPECT_EQ(gains.training[0].file, path("train.yaml"));
   EXPECT_TRUE(fs::exists(path("gains.yaml.journal")));
+  // The file's gains, flown again in this process, cost exactly the file's cost_after.
+  const simulation::TuneProblem problem({simulation::tune_scenario(simulation::load_scenario(path("train.yaml")))},
+                                        gains.law);
+  const double flown = problem.cost(gains.values, 1);
+  EXPECT_EQ(std::memcmp(&flown, &gains.cost_after, sizeof(double)), 0) << flown << " against " << gains.cost_after;
 
   // The same command again: every evaluation from the journal, the same file.
   const std::string written = read_text(path("gains.yaml"));
@@ -105,15 +142,65 @@ TEST_F(TuneCli, TuneWritesAGainsFileThatSimulateAppliesAndRerunningReplaysTheJou
   EXPECT_NE(again.out.find("(" + std::to_string(gains.evaluations) + " from the journal)"), std::string::npos) << again.out;
   EXPECT_EQ(read_text(path("gains.yaml")), written);
 
-  // simulate --gains flies the tuned gains: its summary is the held-out "after".
+  // simulate --gains flies the tuned gains: its RMS error and peak moment are the held-out "after" of
+  // tune's table, and simulate without them flies the "before" (the scenario's own gains, the start).
+  ASSERT_NE(gains.values, simulation::parameter_values(simulation::load_scenario(path("held.yaml")), gains.law));
+  const std::vector<std::string> row = held_out_row(first.out, "held");
+  ASSERT_EQ(row.size(), 13u) << first.out;  // scenario, two outcomes, five figures before and after
+  const std::string rms_before = row[3], rms_after = row[4], peak_before = row[5], peak_after = row[6];
   const CliRun sim = run({"simulate", path("held.yaml"), "--gains", path("gains.yaml"), "--no-log"});
   ASSERT_EQ(sim.code, 0) << sim.err;
+  EXPECT_NE(sim.out.find("position error (true state): RMS " + rms_after + " m,"), std::string::npos)
+      << "after " << rms_after << ":\n" << sim.out;
+  EXPECT_NE(sim.out.find("peak moment " + peak_after + " N m"), std::string::npos) << "after " << peak_after << ":\n" << sim.out;
   const CliRun plain = run({"simulate", path("held.yaml"), "--no-log"});
   ASSERT_EQ(plain.code, 0) << plain.err;
-  auto error_line = [](const std::string& out) { return out.substr(out.find("position error"), 60); };
-  if (gains.values != simulation::parameter_values(simulation::load_scenario(path("held.yaml")), gains.law)) {
-    EXPECT_NE(error_line(sim.out), error_line(plain.out));
+  EXPECT_NE(plain.out.find("position error (true state): RMS " + rms_before + " m,"), std::string::npos)
+      << "before " << rms_before << ":\n" << plain.out;
+  EXPECT_NE(plain.out.find("peak moment " + peak_before + " N m"), std::string::npos)
+      << "before " << peak_before << ":\n" << plain.out;
+}
+
+TEST_F(TuneCli, AJournalWhoseCostsThisBuildDoesNotComputeIsRefusedWithoutAGainsFile) {
+  const std::vector<std::string> args = {"tune", path("train.yaml"), "--controller", "backstepping", "-o",
+                                         path("g.yaml"), "--budget", "2", "--threads", "1", "--journal", path("j.txt")};
+  ASSERT_EQ(run(args).code, 0);
+  fs::remove(path("g.yaml"));
+  // The start's cost one bit up: what a journal of a build with other physics would replay.
+  std::vector<std::string> lines = lines_of(read_text(path("j.txt")));
+  ASSERT_GE(lines.size(), 2u);
+  const std::size_t cost_at = lines[1].rfind(' ') + 1;
+  const double cost = std::strtod(lines[1].c_str() + cost_at, nullptr);
+  char edited[40];
+  std::snprintf(edited, sizeof edited, "%a", std::nextafter(cost, 2.0 * cost));
+  lines[1] = lines[1].substr(0, cost_at) + edited;
+  {
+    std::ofstream journal(path("j.txt"));
+    for (const std::string& line : lines) journal << line << "\n";
   }
+  const CliRun r = run(args);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_FALSE(fs::exists(path("g.yaml")));
+  // The search ran (its progress lines, "tune: ..."), then one error line.
+  std::vector<std::string> errors;
+  for (const std::string& line : lines_of(r.err)) {
+    if (line.rfind("tune: ", 0) != 0) errors.push_back(line);
+  }
+  ASSERT_EQ(errors.size(), 1u) << r.err;
+  EXPECT_NE(errors[0].find("the journal's costs are not what this build computes"), std::string::npos) << r.err;
+  EXPECT_NE(errors[0].find(path("j.txt") + ": cost_before"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(g17(std::nextafter(cost, 2.0 * cost))), std::string::npos) << "the journal's value: " << r.err;
+  EXPECT_NE(r.err.find(g17(cost)), std::string::npos) << "this build's value: " << r.err;
+}
+
+TEST_F(TuneCli, HeldOutScenarioWithTheOtherLawsGainsIsRefusedBeforeTheSearch) {
+  std::ofstream(path("held_k_eta.yaml")) << tiny_hover("held_k_eta") << "controller:\n  k_eta: 30\n";
+  const CliRun r = run({"tune", path("train.yaml"), "--controller", "lqr", "-o", path("g.yaml"), "--held-out",
+                        path("held_k_eta.yaml"), "--budget", "2", "--journal", path("j.txt")});
+  EXPECT_EQ(r.code, 1);
+  expect_one_line_error(r, "controller.k_eta", path("g.yaml"));
+  EXPECT_NE(r.err.find(path("held_k_eta.yaml")), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("j.txt"))) << "the search ran";
 }
 
 TEST_F(TuneCli, UnknownControllerIsAUsageError) {
