@@ -94,7 +94,7 @@ std::string quoted(const std::string& text) {
 }
 
 constexpr const char* kJournalFirstLine = "# aerobat tune journal: inputs=";
-constexpr int kGainsFileVersion = 1;
+constexpr int kGainsFileVersion = 2;  // 2: stop_reason (a file of version 1 has none)
 
 }  // namespace
 

@@ -220,7 +220,7 @@ TEST_F(TuneCli, AJournalOfAnotherBudgetIsRefusedInOneLine) {
 }
 
 TEST_F(TuneCli, GainsFileWithAnUnknownKeyIsRefusedBySimulate) {
-  std::ofstream(path("bad.yaml")) << "tuned_gains: 1\ncontroller: backstepping\ngains:\n  k_pzi: 1\n";
+  std::ofstream(path("bad.yaml")) << "tuned_gains: 2\ncontroller: backstepping\ngains:\n  k_pzi: 1\n";
   const CliRun r = run({"simulate", path("held.yaml"), "--gains", path("bad.yaml"), "-o", path("log.csv")});
   EXPECT_EQ(r.code, 1);
   expect_one_line_error(r, "gains.k_pzi", path("log.csv"));

@@ -286,6 +286,16 @@ TEST_F(Tune, EveryStopReasonRoundTripsAndAnotherIsRefused) {
     EXPECT_EQ(e.field(), "stop_reason");
     EXPECT_EQ(e.value(), "\"converged\"");  // as written, quoted
   }
+  // A file of version 1, written before stop_reason, is refused by its version, not by a missing key.
+  g.stop_reason = "success";
+  std::string old = tuned_gains_yaml(g);
+  old.replace(old.find("tuned_gains: 2"), 14, "tuned_gains: 1");
+  try {
+    parse_tuned_gains(old, "g.yaml");
+    FAIL() << "a file of version 1 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "tuned_gains");
+  }
 }
 
 TEST_F(Tune, SearchRecordsWhyItStopped) {
