@@ -18,6 +18,7 @@
 #include "aerobat/dynamics/vehicle.h"
 #include "aerobat/error.h"
 #include "aerobat/math/scalar.h"
+#include "level_flight.h"
 #include "test_support.h"
 
 namespace aerobat::control {
@@ -232,24 +233,7 @@ TEST(LqrSchedule, GivesTheDesignedGainAtEachGridPointAndInterpolatesLinearlyBetw
 
 // --- Closed loop ---------------------------------------------------------------------------------
 
-/// Straight and level at speed V northward at altitude h (NED z = -h), the body y axis east (beta = 90 deg).
-class LevelFlight final : public Trajectory {
- public:
-  LevelFlight(double speed_mps, double altitude_m) : speed_(speed_mps), altitude_(altitude_m) {}
-  TrajectorySample sample(double t_s) const override {
-    TrajectorySample s;
-    for (auto& p : s.p_I) p.setZero();
-    s.p_I[0] = Eigen::Vector3d(speed_ * t_s, 0.0, -altitude_);
-    s.p_I[1] = Eigen::Vector3d(speed_, 0.0, 0.0);
-    s.beta_rad = {math::kHalfPi, 0.0, 0.0};
-    return s;
-  }
-  double duration_s() const override { return 1e9; }
-  std::string name() const override { return "level_flight"; }
-
- private:
-  double speed_, altitude_;
-};
+using testing::LevelFlight;
 
 /// The plant on the reference in the look-up's attitude and thrust (at rest in T').
 ControllerInput on_the_reference(const TrajectorySample& ref, const LookupResult& L) {

@@ -16,6 +16,7 @@
 #include "aerobat/simulation/closed_loop.h"
 #include "aerobat/simulation/scenario.h"
 #include "closed_loop_support.h"
+#include "level_flight.h"
 #include "test_support.h"
 
 namespace aerobat::simulation {
@@ -103,24 +104,7 @@ TEST(ControllerLaw, BothLawsFlyTheSameScenarioAndTheLogSaysWhichFlew) {
 
 // --- The LQR in the closed loop --------------------------------------------------------------------
 
-/// Straight and level at speed V northward at altitude h (NED z = -h), the body y axis east (beta = 90 deg).
-class LevelFlight final : public control::Trajectory {
- public:
-  LevelFlight(double speed_mps, double altitude_m) : speed_(speed_mps), altitude_(altitude_m) {}
-  control::TrajectorySample sample(double t_s) const override {
-    control::TrajectorySample s;
-    for (auto& p : s.p_I) p.setZero();
-    s.p_I[0] = Eigen::Vector3d(speed_ * t_s, 0.0, -altitude_);
-    s.p_I[1] = Eigen::Vector3d(speed_, 0.0, 0.0);
-    s.beta_rad = {math::kHalfPi, 0.0, 0.0};
-    return s;
-  }
-  double duration_s() const override { return 1e9; }
-  std::string name() const override { return "level_flight"; }
-
- private:
-  double speed_, altitude_;
-};
+using testing::LevelFlight;
 
 TEST(LqrClosedLoop, TracksASteadyLevelFlightOnTheSimplePlantFromAHalfMetreOffset) {
   // 8 m/s north, starting 0.5 m off the path (0.3 m east, 0.4 m low) in the trim's attitude and thrust,
