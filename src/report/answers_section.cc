@@ -113,9 +113,9 @@ BestCounts best_counts(const std::vector<simulation::CompareRow>& rows, const st
   return out;
 }
 
-/// "of 5 groups: a 3, b 1, tied 1".
+/// "of 5 groups: a 3, b 1, tied 1" ("of 1 group: ...").
 std::string tally(const std::vector<std::string>& names, const BestCounts& counts) {
-  std::string text = "of " + std::to_string(counts.groups) + " groups: ";
+  std::string text = "of " + std::to_string(counts.groups) + (counts.groups == 1 ? " group: " : " groups: ");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto found = counts.best.find(names[i]);
     text += (i ? ", " : "") + names[i] + " " + std::to_string(found == counts.best.end() ? 0 : found->second);
