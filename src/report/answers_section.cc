@@ -21,12 +21,6 @@ namespace {
 using Group = std::tuple<std::string, std::string, std::string, std::string, std::string>;
 Group group_of(const simulation::CompareRow& r) { return {r.scenario, r.plant, r.moment, r.option, r.tag}; }
 
-std::string group_text(const Group& g) {
-  std::string text = std::get<0>(g) + " (" + std::get<1>(g) + ", " + std::get<2>(g) + ", " + std::get<3>(g);
-  if (!std::get<4>(g).empty()) text += ", " + std::get<4>(g);
-  return text + ")";
-}
-
 bool tracked(const simulation::CompareRow& r) { return r.summary.outcome == simulation::Outcome::kTracked; }
 
 /// The rows of `rows` by group, in the order their groups first appear.
