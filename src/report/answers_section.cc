@@ -39,20 +39,6 @@ std::vector<std::pair<Group, std::vector<const simulation::CompareRow*>>> groupe
   return out;
 }
 
-/// The measured cells of a row: its numbers when it was flown to the end, "-" otherwise (a lost or
-/// diverged run's peaks are not numbers to compare).
-std::vector<Cell> measured(const simulation::CompareRow& r, const std::vector<double (*)(const simulation::RunSummary&)>& get) {
-  std::vector<Cell> cells;
-  for (const auto& g : get) {
-    if (r.summary.result.completed()) {
-      cells.emplace_back(g(r.summary));
-    } else {
-      cells.emplace_back("-");
-    }
-  }
-  return cells;
-}
-
 double rms_error(const simulation::RunSummary& s) { return s.rms_position_error_m; }
 double rms_error_after(const simulation::RunSummary& s) { return s.rms_position_error_after_transient_m; }
 double peak_moment(const simulation::RunSummary& s) { return s.peak_moment_Nm; }
@@ -117,6 +103,34 @@ std::string tally(const std::vector<std::string>& names, const BestCounts& count
   return text + ", tied " + std::to_string(counts.ties);
 }
 
+/// A figure of a run and the table column that holds it.
+struct Figure {
+  const char* column;
+  double (*get)(const simulation::RunSummary&);
+};
+
+/// One row per run: its group (scenario, plant, premise, option), the compared name (`field`, headed
+/// `name_column`), its class, then `figures`: numbers when it was flown to the end, "-" otherwise (a lost
+/// or diverged run's peaks are not numbers to compare).
+CsvTable runs_table(const std::vector<simulation::CompareRow>& rows, const std::string simulation::CompareRow::*field,
+                    const std::string& name_column, const std::vector<Figure>& figures) {
+  std::vector<std::string> columns = {"scenario", "plant", "moment", "option", name_column, "outcome"};
+  for (const Figure& f : figures) columns.emplace_back(f.column);
+  CsvTable table(columns);
+  for (const simulation::CompareRow& r : rows) {
+    std::vector<Cell> row = {r.scenario, r.plant, r.moment, r.option, r.*field, simulation::to_string(r.summary.outcome)};
+    for (const Figure& f : figures) {
+      if (r.summary.result.completed()) {
+        row.emplace_back(f.get(r.summary));
+      } else {
+        row.emplace_back("-");
+      }
+    }
+    table.add_row(row);
+  }
+  return table;
+}
+
 /// "a 2 of 8 (1 degraded, 1 lost), b 0 of 8": per name of `field`, in order, the runs not tracked and
 /// their classes (the table names each one with its class).
 std::string untracked_text(const std::vector<simulation::CompareRow>& rows, const std::string simulation::CompareRow::*field) {
@@ -143,14 +157,11 @@ std::string untracked_text(const std::vector<simulation::CompareRow>& rows, cons
 
 void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportWriter& writer) {
   writer.heading(3, "Other look-up rules (thesis sec. 8.2, first question)");
-  CsvTable table({"scenario", "plant", "moment", "option", "lookup", "outcome", "rms_position_error_m",
-                  "peak_moment_Nm", "peak_angular_acceleration_in_hover_radps2", "infeasible_lookup_s"});
-  for (const simulation::CompareRow& r : rows) {
-    std::vector<Cell> row = {r.scenario, r.plant, r.moment, r.option, r.lookup, simulation::to_string(r.summary.outcome)};
-    const std::vector<Cell> m = measured(r, {rms_error, peak_moment, hover_acceleration, infeasible});
-    row.insert(row.end(), m.begin(), m.end());
-    table.add_row(row);
-  }
+  const CsvTable table = runs_table(rows, &simulation::CompareRow::lookup, "lookup",
+                                    {{"rms_position_error_m", rms_error},
+                                     {"peak_moment_Nm", peak_moment},
+                                     {"peak_angular_acceleration_in_hover_radps2", hover_acceleration},
+                                     {"infeasible_lookup_s", infeasible}});
   const std::vector<std::string> rules = names_in_order(rows, &simulation::CompareRow::lookup);
   const BestCounts hover = best_counts(rows, &simulation::CompareRow::lookup, hover_acceleration);
   const BestCounts moment = best_counts(rows, &simulation::CompareRow::lookup, peak_moment);
@@ -173,14 +184,12 @@ void add_lookup_answers(const std::vector<simulation::CompareRow>& rows, ReportW
 
 void add_controller_answers(const std::vector<simulation::CompareRow>& rows, ReportWriter& writer) {
   writer.heading(3, "Back-stepping against gain-scheduled LQR, tuned alike (thesis sec. 8.2, second question)");
-  CsvTable table({"scenario", "plant", "moment", "option", "controller", "outcome", "rms_position_error_m",
-                  "rms_position_error_after_transient_m", "peak_moment_Nm", "rms_moment_Nm", "rms_thrust_ddot_Nps2"});
-  for (const simulation::CompareRow& r : rows) {
-    std::vector<Cell> row = {r.scenario, r.plant, r.moment, r.option, r.controller, simulation::to_string(r.summary.outcome)};
-    const std::vector<Cell> m = measured(r, {rms_error, rms_error_after, peak_moment, rms_moment, rms_thrust_ddot});
-    row.insert(row.end(), m.begin(), m.end());
-    table.add_row(row);
-  }
+  const CsvTable table = runs_table(rows, &simulation::CompareRow::controller, "controller",
+                                    {{"rms_position_error_m", rms_error},
+                                     {"rms_position_error_after_transient_m", rms_error_after},
+                                     {"peak_moment_Nm", peak_moment},
+                                     {"rms_moment_Nm", rms_moment},
+                                     {"rms_thrust_ddot_Nps2", rms_thrust_ddot}});
   const std::vector<std::string> laws = names_in_order(rows, &simulation::CompareRow::controller);
   const BestCounts error = best_counts(rows, &simulation::CompareRow::controller, rms_error);
   const BestCounts moment = best_counts(rows, &simulation::CompareRow::controller, peak_moment);
