@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <system_error>
 
 #include "aerobat/aero/multi_surface.h"
 #include "aerobat/error.h"
@@ -17,6 +19,17 @@
 namespace aerobat::aero {
 
 namespace {
+
+/// f() on a thread of its own, or on the caller's thread at get() when no thread can be started (a
+/// process at its thread limit still sweeps, one part after the other, to the same answers).
+template <typename F>
+auto in_parallel(F f) -> std::future<decltype(f())> {
+  try {
+    return std::async(std::launch::async, f);
+  } catch (const std::system_error&) {
+    return std::async(std::launch::deferred, f);
+  }
+}
 
 /// The slack on a continuation's step count: a gap that is a whole number of steps to rounding takes
 /// that many steps, not one more.
@@ -287,19 +300,26 @@ std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const Sect
   std::vector<PlateSolution> check;
   std::unique_ptr<NewtonLiftingLine> coarse;
   std::unique_ptr<ResolutionCheck> checker;
+  // The regularised path is the third of the sweep's three independent continuations (the half
+  // resolution's, the regularised one, and the full resolution's, which reads only the first): it runs
+  // on a thread of its own beside the other two. Each path computes what it computed alone, in the same
+  // order, so the answers are the same bit for bit; the solvers are const and keep no state.
+  std::future<std::vector<PlateSolution>> regular_path;
+  if (options.regularise && !alphas.empty()) {
+    regular_path = in_parallel([&fine, &alphas, &options, step] {
+      const int terms = std::min(options.regularised_terms, options.stations);
+      std::vector<PlateSolution> path = truncated_path(fine, terms, alphas, step);
+      retry_failed_truncated(fine, terms, alphas, path);
+      return path;
+    });
+  }
   if (options.check_resolution) {
     coarse = std::make_unique<NewtonLiftingLine>(plate, std::max(8, options.stations / 2), law, options.newton);
     check = newton_path(*coarse, alphas, step);
     checker = std::make_unique<ResolutionCheck>(fine, *coarse);
   }
-  std::vector<PlateSolution> regular;
-  if (options.regularise) {
-    const int terms = std::min(options.regularised_terms, options.stations);
-    regular = truncated_path(fine, terms, alphas, step);
-    retry_failed_truncated(fine, terms, alphas, regular);
-  }
   auto hopeless = [&](double alpha) {
-    if (check.empty() || regular.empty()) return false;
+    if (check.empty() || !regular_path.valid()) return false;
     for (std::size_t i = 0; i < alphas.size(); ++i) {
       if (alphas[i] == alpha) return !check[i].converged();
     }
@@ -315,6 +335,7 @@ std::vector<PlateSolution> sweep_newton(const geometry::Plate& plate, const Sect
         return skipped;
       },
       [](const PlateSolution& s) { return s.G_m; });
+  std::vector<PlateSolution> regular = regular_path.valid() ? regular_path.get() : std::vector<PlateSolution>();
 
   std::vector<char> past_peak(alphas.size(), 0);
   for (std::size_t i = 0; i < alphas.size(); ++i) {
@@ -565,9 +586,7 @@ PlanformSweepRequest make_sweep_request(const geometry::Planform& planform, cons
 std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const PlanformSweepRequest& request) {
   AEROBAT_ASSERT(request.solver == SolverKind::kNewton || request.lifting_line == geometry::LiftingLineKind::kMerged,
                  "the thesis solver has only the merged lifting line");
-  std::vector<PlateSweep> out;
-  for (const geometry::Plate* plate : planform.plates()) {
-    if (request.only_plate && plate->kind != *request.only_plate) continue;
+  auto sweep_plate = [&request](const geometry::Plate* plate) {
     // Per plate: flat_plate_measured's post-stall normal force depends on the plate's aspect ratio.
     const std::unique_ptr<SectionLaw> law =
         make_section_law(request.section_law, plate->aspect_ratio(), request.section_table.get());
@@ -586,8 +605,17 @@ std::vector<PlateSweep> sweep_planform(const geometry::Planform& planform, const
       options.fourier_terms = request.fourier_terms;
       sweep.solutions = sweep_thesis(*plate, *law, request.alphas_rad, options);
     }
-    out.push_back(std::move(sweep));
+    return sweep;
+  };
+  // The plates are independent problems: each on a thread of its own (the same answers, bit for bit, as
+  // one after the other), collected in the planform's order; the first plate's error is the one thrown.
+  std::vector<std::future<PlateSweep>> plates;
+  for (const geometry::Plate* plate : planform.plates()) {
+    if (request.only_plate && plate->kind != *request.only_plate) continue;
+    plates.push_back(in_parallel([&sweep_plate, plate] { return sweep_plate(plate); }));
   }
+  std::vector<PlateSweep> out;
+  for (std::future<PlateSweep>& plate : plates) out.push_back(plate.get());
   return out;
 }
 
