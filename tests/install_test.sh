@@ -21,6 +21,15 @@ cmake --install "$build_dir" --prefix "$work/staged" >/dev/null
 mv "$work/staged" "$work/moved"
 prefix="$work/moved"
 test -x "$prefix/bin/aerobat"
+# One copy of each C++ runtime in the process: an executable linked without the shared libstdc++ or
+# libgcc_s (cmake/StaticThirdParty.cmake) must not load it through one of its shared objects either.
+needed="$(objdump -p "$prefix/bin/aerobat" | awk '$1 == "NEEDED" {print $2}')"
+loaded="$(ldd "$prefix/bin/aerobat" | awk '{print $1}')"
+for runtime in libstdc++.so.6 libgcc_s.so.1; do
+  if ! grep -qx "$runtime" <<<"$needed" && grep -qx "$runtime" <<<"$loaded"; then
+    echo "install_test: FAIL: bin/aerobat has its own $runtime but a shared object loads the shared one" >&2; exit 1
+  fi
+done
 test -f "$prefix/lib/cmake/aerobat/aerobatConfig.cmake"
 test -f "$prefix/lib/cmake/aerobat/aerobatConfigVersion.cmake"
 test -f "$prefix/share/aerobat/viewer/node_modules/three/build/three.module.min.js"
