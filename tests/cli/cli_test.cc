@@ -202,6 +202,7 @@ TEST(CommandTable, EveryCommandHasItsOwnNameAndTheHelpListsEachOne) {
   for (const auto& c : commands) {
     const CLI::App* sub = c->add_to(app);
     ASSERT_NE(sub, nullptr);
+    EXPECT_EQ(sub->get_name(), c->name()) << "the table's name of the command that adds " << sub->get_name();
     EXPECT_TRUE(names.insert(sub->get_name()).second) << sub->get_name() << " twice in the table";
   }
   EXPECT_EQ(names.size(), 15u);

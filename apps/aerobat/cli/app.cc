@@ -18,8 +18,9 @@ namespace aerobat::cli {
 namespace {
 
 template <typename Args>
-std::unique_ptr<Command> command(CLI::App* (*add)(CLI::App&, Args&), int (*run)(const Args&, std::ostream&, std::ostream&)) {
-  return std::make_unique<CommandOf<Args>>(add, run);
+std::unique_ptr<Command> command(const char* name, CLI::App* (*add)(CLI::App&, Args&),
+                                 int (*run)(const Args&, std::ostream&, std::ostream&)) {
+  return std::make_unique<CommandOf<Args>>(name, add, run);
 }
 
 /// The command-line option that sets a library field: the library names a field of its options struct
@@ -41,21 +42,21 @@ std::string option_of_field(const CLI::App& command, const InputError& e) {
 
 std::vector<std::unique_ptr<Command>> all_commands() {
   std::vector<std::unique_ptr<Command>> table;
-  table.push_back(command(add_sweep_command, run_sweep));
-  table.push_back(command(add_fit_command, run_fit));
-  table.push_back(command(add_trim_command, run_trim));
-  table.push_back(command(add_forces_command, run_forces));
-  table.push_back(command(add_balance_command, run_balance));
-  table.push_back(command(add_view_command, run_view));
-  table.push_back(command(add_simulate_command, run_simulate));
-  table.push_back(command(add_identify_command, run_identify));
-  table.push_back(command(add_report_command, run_report));
-  table.push_back(command(add_compare_command, run_compare));
-  table.push_back(command(add_critical_rate_command, run_critical_rate));
-  table.push_back(command(add_campaign_merge_command, run_campaign_merge));
-  table.push_back(command(add_montecarlo_command, run_montecarlo));
-  table.push_back(command(add_merge_command, run_merge));
-  table.push_back(command(add_tune_command, run_tune));
+  table.push_back(command("sweep", add_sweep_command, run_sweep));
+  table.push_back(command("fit", add_fit_command, run_fit));
+  table.push_back(command("trim", add_trim_command, run_trim));
+  table.push_back(command("forces", add_forces_command, run_forces));
+  table.push_back(command("balance", add_balance_command, run_balance));
+  table.push_back(command("view", add_view_command, run_view));
+  table.push_back(command("simulate", add_simulate_command, run_simulate));
+  table.push_back(command("identify", add_identify_command, run_identify));
+  table.push_back(command("report", add_report_command, run_report));
+  table.push_back(command("compare", add_compare_command, run_compare));
+  table.push_back(command("critical-rate", add_critical_rate_command, run_critical_rate));
+  table.push_back(command("campaign-merge", add_campaign_merge_command, run_campaign_merge));
+  table.push_back(command("montecarlo", add_montecarlo_command, run_montecarlo));
+  table.push_back(command("montecarlo-merge", add_merge_command, run_merge));
+  table.push_back(command("tune", add_tune_command, run_tune));
   return table;
 }
 
@@ -64,11 +65,23 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("aerobat ") + AEROBAT_VERSION);
   const std::vector<std::unique_ptr<Command>> commands = all_commands();
+  // A command line that names its command builds that command's options alone: building all fifteen
+  // commands' options was 2 of the 4.5 million instructions of a process's start-up (CLI11 checks each
+  // new option's names against those before it). Without a command name first (--help, --version, an
+  // option, nothing) every command is built, for the help's list and CLI11's own messages.
+  const bool named = !args.empty() && std::any_of(commands.begin(), commands.end(), [&](const auto& c) {
+    return args[0] == c->name();
+  });
   std::vector<std::pair<CLI::App*, const Command*>> subcommands;
-  for (const std::unique_ptr<Command>& c : commands) subcommands.emplace_back(c->add_to(app), c.get());
+  for (const std::unique_ptr<Command>& c : commands) {
+    if (named && args[0] != c->name()) continue;
+    CLI::App* sub = c->add_to(app);
+    AEROBAT_ASSERT(sub->get_name() == c->name(), "the command table names a command other than the one it adds");
+    subcommands.emplace_back(sub, c.get());
+  }
 
   // A mistyped subcommand ("aerobat swep") would otherwise be "A subcommand is required".
-  if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
+  if (!named && !args.empty() && !args[0].empty() && args[0][0] != '-') {
     io::yaml::Keys names;
     for (const auto& [sub, c] : subcommands) names.push_back(sub->get_name());
     if (std::find(names.begin(), names.end(), args[0]) == names.end()) {

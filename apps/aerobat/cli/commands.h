@@ -288,6 +288,8 @@ int run_view(const ViewArgs& args, std::ostream& out, std::ostream& err);
 class Command {
  public:
   virtual ~Command() = default;
+  /// The subcommand's name, as add_to names it (tests/cli/cli_test.cc checks that the two agree).
+  virtual const char* name() const = 0;
   /// Adds the subcommand and its options, bound to this command's arguments, to `app`.
   virtual CLI::App* add_to(CLI::App& app) = 0;
   /// Runs the command on the parsed arguments; returns the exit code (app.h).
@@ -300,11 +302,13 @@ class CommandOf final : public Command {
  public:
   using Add = CLI::App* (*)(CLI::App&, Args&);
   using Run = int (*)(const Args&, std::ostream&, std::ostream&);
-  CommandOf(Add add_function, Run run_function) : add_(add_function), run_(run_function) {}
+  CommandOf(const char* name, Add add_function, Run run_function) : name_(name), add_(add_function), run_(run_function) {}
+  const char* name() const override { return name_; }
   CLI::App* add_to(CLI::App& app) override { return add_(app, args_); }
   int run(std::ostream& out, std::ostream& err) const override { return run_(args_, out, err); }
 
  private:
+  const char* name_;
   Add add_;
   Run run_;
   Args args_;
