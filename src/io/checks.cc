@@ -17,6 +17,12 @@ std::string number_text(double value) {
   return text;
 }
 
+std::string g17(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
 void require_finite_positive(const std::string& field, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw InputError("", 0, field, "must be finite and > 0", number_text(value));

@@ -44,12 +44,7 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
-
-std::string g17(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+using io::g17;
 
 // The runs file's columns, in file order: the one list its writer (row) and reader (parse_runs_file) use.
 // Every cell is written with %.17g (the run index, seed and flags print as integers).

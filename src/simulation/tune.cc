@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "aerobat/error.h"
+#include "aerobat/io/checks.h"
 #include "aerobat/io/files.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
@@ -45,11 +46,7 @@ const std::vector<TunedParameter> kLqrParameters = {
 #undef AEROBAT_WEIGHT
 
 
-std::string g17(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+using io::g17;
 
 /// The exact text of a double: C's hexadecimal float ("0x1.8p+0").
 std::string hex_float(double v) {

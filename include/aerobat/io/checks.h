@@ -13,6 +13,10 @@ namespace aerobat::io {
 /// A number as an InputError's value: the shortest of "%.6g" .. "%.17g" that reads back as `value`
 /// ("0", "-0.5", "1e-300", "nan", "inf").
 std::string number_text(double value);
+/// A number with "%.17g": always 17 significant digits ("0.10000000000000001"), which read back as
+/// `value`, for text whose bytes are compared or hashed (a campaign id, a gains file, a journal) and so
+/// must not depend on how short a value could be written.
+std::string g17(double value);
 
 /// @throws InputError(field, "must be finite and > 0", value) unless `value` is finite and > 0.
 void require_finite_positive(const std::string& field, double value);
