@@ -21,7 +21,7 @@ namespace {
 using Group = std::tuple<std::string, std::string, std::string, std::string, std::string>;
 Group group_of(const simulation::CompareRow& r) { return {r.scenario, r.plant, r.moment, r.option, r.tag}; }
 
-bool tracked(const simulation::CompareRow& r) { return r.summary.outcome == simulation::Outcome::kTracked; }
+using simulation::tracked;
 
 /// The rows of `rows` by group, in the order their groups first appear.
 std::vector<std::pair<Group, std::vector<const simulation::CompareRow*>>> grouped(

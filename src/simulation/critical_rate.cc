@@ -34,8 +34,6 @@ CompareCase at_factor(const CriticalRateSeries& s, double eps) {
   return c;
 }
 
-bool tracked(const CompareRow& row) { return row.summary.outcome == Outcome::kTracked; }
-
 }  // namespace
 
 const io::NameTable<RateTermMask>& rate_term_mask_names() {

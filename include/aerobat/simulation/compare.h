@@ -100,6 +100,9 @@ struct CompareRow {
   std::string label() const { return comparison_label(scenario, lookup, plant, moment, option, tag); }
 };
 
+/// Whether the row's run was tracked (Outcome::kTracked, simulation/outcome.h).
+inline bool tracked(const CompareRow& row) { return row.summary.outcome == Outcome::kTracked; }
+
 /// The nominal models of every (planform, coefficients) pair the cases name, loaded once.
 /// (planform, coefficients, lifting-line override or -1, section-law override or -1, tabulated strips,
 /// controller_fit's section law or -1 (-2: no refit), its envelope [rad]): what load_models depends on.
