@@ -113,7 +113,7 @@ const std::vector<std::string>& lookup_rule_names();
 
 /// One of lookup_rule_names(); @throws InputError otherwise. `identity_frame_below_mps` is the
 /// coordinated rule's option (CoordinatedLookup); it must be 0 for the other rules. `max_thrust_N` is
-/// the thrust's upper bound of the optimisation-based rules (closest, blended: control/optimal_lookup.h;
+/// the thrust's upper bound [N] of the optimisation-based rules (closest, blended: control/optimal_lookup.h;
 /// infinite: T >= 0 only); the thesis's two rules have no upper bound and ignore it.
 std::unique_ptr<LookupRule> make_lookup_rule(const std::string& name, double identity_frame_below_mps = 0.0,
                                              double max_thrust_N = std::numeric_limits<double>::infinity());
