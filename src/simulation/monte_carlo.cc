@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "aerobat/control/controller_parameters.h"
 #include "aerobat/error.h"
 #include "aerobat/io/checks.h"
 #include "aerobat/io/csv.h"
@@ -247,21 +248,12 @@ namespace {
 std::string controller_text(const Scenario& s) {
   std::string text = std::string("controller=") + control::to_string(s.controller_law);
   const auto add = [&](const char* key, double v) { text += std::string(";") + key + "=" + g17(v); };
+  // Each parameter of the law's table (control/controller_parameters.h) as the member holds it.
   if (s.controller_law == control::ControllerLaw::kLqr) {
-    const control::LqrWeights& w = s.lqr_weights;
-    for (const auto& [key, v] : {std::pair<const char*, double>{"position_m", w.position_m}, {"velocity_mps", w.velocity_mps},
-                                 {"attitude_rad", w.attitude_rad}, {"rate_radps", w.rate_radps}, {"thrust_N", w.thrust_N},
-                                 {"thrust_rate_Nps", w.thrust_rate_Nps}, {"thrust_ddot_Nps2", w.thrust_ddot_Nps2},
-                                 {"moment_Nm", w.moment_Nm}}) {
-      add(key, v);
-    }
+    for (const control::LqrParameter& p : control::kLqrParameters) add(p.campaign_name(), s.lqr_weights.*p.member);
   } else {
-    const control::ControllerGains& g = s.gains;
-    for (const auto& [key, v] : {std::pair<const char*, double>{"position_frequency_radps", g.position_frequency_radps},
-                                 {"position_damping", g.position_damping}, {"k_psi", g.k_psi}, {"c_psi", g.c_psi},
-                                 {"k_eta", g.k_eta}, {"k_T", g.k_T}, {"c_T", g.c_T}, {"k_zeta", g.k_zeta},
-                                 {"angular_acceleration_gain", g.angular_acceleration_gain}}) {
-      add(key, v);
+    for (const control::BacksteppingParameter& p : control::kBacksteppingParameters) {
+      add(p.campaign_name(), s.gains.*p.member);
     }
     text += std::string(";moment_feedforward=") + (s.moment_feedforward ? "true" : "false");
   }

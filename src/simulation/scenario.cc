@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "aerobat/aero/coefficients.h"
+#include "aerobat/control/controller_parameters.h"
 #include "aerobat/error.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/io/yaml_reader.h"
@@ -76,13 +77,21 @@ std::shared_ptr<const control::Trajectory> read_trajectory(const yaml::Field& fi
                               yaml::suggest(type, {"helix", "hover_to_hover", "four_point_hover", "waypoints"}));
 }
 
-/// The back-stepping controller's gains (ControllerGains), in the `controller` section.
-const std::vector<std::string> kBacksteppingGainKeys = {
-    "position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T", "k_zeta",
-    "angular_acceleration_gain", "moment_feedforward"};
-const std::vector<std::string> kControllerKeys = {
-    "law", "lqr", "position_frequency_radps", "position_damping", "k_psi", "c_psi", "k_eta", "k_T", "c_T", "k_zeta",
-    "angular_acceleration_gain", "moment_feedforward", "identity_frame_below_mps"};
+/// The back-stepping controller's keys in the `controller` section: its gains (ControllerGains,
+/// control::kBacksteppingParameters), then moment_feedforward.
+const std::vector<std::string> kBacksteppingGainKeys = [] {
+  std::vector<std::string> keys;
+  for (const control::BacksteppingParameter& p : control::kBacksteppingParameters) keys.emplace_back(p.key);
+  keys.emplace_back("moment_feedforward");
+  return keys;
+}();
+/// Every key of the `controller` section, in the order an unknown key's message lists them.
+const std::vector<std::string> kControllerKeys = [] {
+  std::vector<std::string> keys = {"law", "lqr"};
+  keys.insert(keys.end(), kBacksteppingGainKeys.begin(), kBacksteppingGainKeys.end());
+  keys.emplace_back("identity_frame_below_mps");
+  return keys;
+}();
 
 /// A scenario's section law (the plant's or the controller's): any but `table`, whose file a scenario
 /// cannot give (the planform's solver.section_table belongs to the planform's own law).
@@ -112,16 +121,17 @@ void read_controller_fit(const yaml::Field& field, Scenario& s) {
 /// The LQR's Bryson maxima (control::LqrWeights), `controller.lqr`; the attitude in degrees as the
 /// estimator's noise is.
 void read_lqr_weights(const yaml::Field& field, control::LqrWeights& w) {
-  const yaml::Map m(field, {"position_m", "velocity_mps", "attitude_deg", "rate_radps", "thrust_N", "thrust_rate_Nps",
-                            "thrust_ddot_Nps2", "moment_Nm"});
-  const std::pair<const char*, double*> entries[] = {
-      {"position_m", &w.position_m}, {"velocity_mps", &w.velocity_mps}, {"rate_radps", &w.rate_radps},
-      {"thrust_N", &w.thrust_N}, {"thrust_rate_Nps", &w.thrust_rate_Nps}, {"thrust_ddot_Nps2", &w.thrust_ddot_Nps2},
-      {"moment_Nm", &w.moment_Nm}};
-  for (const auto& [key, target] : entries) {
-    if (const auto f = m.optional(key)) *target = yaml::positive(*f);
+  yaml::Keys keys;
+  for (const control::LqrParameter& p : control::kLqrParameters) keys.emplace_back(p.key);
+  const yaml::Map m(field, keys);
+  // Those in the member's own unit first, then the converted ones (the attitude's degrees): the order
+  // the maxima have always been checked in, so that a file with two bad ones is told of the same one.
+  for (const bool converted : {false, true}) {
+    for (const control::LqrParameter& p : control::kLqrParameters) {
+      if ((p.to_member != 1.0) != converted) continue;
+      if (const auto f = m.optional(p.key)) p.set(w, yaml::positive(*f));
+    }
   }
-  if (const auto f = m.optional("attitude_deg")) w.attitude_rad = yaml::positive(*f) * math::kRadiansPerDegree;
 }
 
 /// The `controller` section: the law, then its own parameters (the other law's are refused, so that a
@@ -153,12 +163,8 @@ void read_controller(const yaml::Field& field, Scenario& s) {
     if (v != "true" && v != "false") f->fail("expected true or false");
     s.moment_feedforward = v == "true";
   }
-  const std::pair<const char*, double*> entries[] = {
-      {"position_frequency_radps", &g.position_frequency_radps}, {"position_damping", &g.position_damping},
-      {"k_psi", &g.k_psi}, {"c_psi", &g.c_psi}, {"k_eta", &g.k_eta}, {"k_T", &g.k_T}, {"c_T", &g.c_T},
-      {"k_zeta", &g.k_zeta}, {"angular_acceleration_gain", &g.angular_acceleration_gain}};
-  for (const auto& [key, target] : entries) {
-    if (const auto f = m.optional(key)) *target = yaml::positive(*f);
+  for (const control::BacksteppingParameter& p : control::kBacksteppingParameters) {
+    if (const auto f = m.optional(p.key)) p.set(g, yaml::positive(*f));
   }
 }
 

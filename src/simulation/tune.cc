@@ -17,7 +17,6 @@
 #include "aerobat/io/files.h"
 #include "aerobat/io/hex.h"
 #include "aerobat/io/yaml_reader.h"
-#include "aerobat/math/scalar.h"
 
 namespace aerobat::simulation {
 
@@ -25,26 +24,20 @@ namespace yaml = io::yaml;
 
 namespace {
 
-// The back-stepping controller's tuned gains (ControllerGains, docs/scenario-format.md's `controller` keys).
-#define AEROBAT_GAIN(field) \
-  {#field, [](const Scenario& s) { return s.gains.field; }, [](Scenario& s, double v) { s.gains.field = v; }}
-const std::vector<TunedParameter> kBacksteppingParameters = {
-    AEROBAT_GAIN(position_frequency_radps), AEROBAT_GAIN(position_damping), AEROBAT_GAIN(k_psi),
-    AEROBAT_GAIN(c_psi), AEROBAT_GAIN(k_eta), AEROBAT_GAIN(k_T), AEROBAT_GAIN(c_T), AEROBAT_GAIN(k_zeta)};
-#undef AEROBAT_GAIN
+TunedParameter tuned_entry(const control::BacksteppingParameter& p) { return {p.key, &p, nullptr}; }
+TunedParameter tuned_entry(const control::LqrParameter& p) { return {p.key, nullptr, &p}; }
 
-// The LQR's Bryson maxima (LqrWeights), under the keys of the scenario's `controller.lqr` (the
-// attitude in degrees).
-#define AEROBAT_WEIGHT(field) \
-  {#field, [](const Scenario& s) { return s.lqr_weights.field; }, [](Scenario& s, double v) { s.lqr_weights.field = v; }}
-const std::vector<TunedParameter> kLqrParameters = {
-    AEROBAT_WEIGHT(position_m), AEROBAT_WEIGHT(velocity_mps),
-    {"attitude_deg", [](const Scenario& s) { return s.lqr_weights.attitude_rad * math::kDegreesPerRadian; },
-     [](Scenario& s, double v) { s.lqr_weights.attitude_rad = v * math::kRadiansPerDegree; }},
-    AEROBAT_WEIGHT(rate_radps), AEROBAT_WEIGHT(thrust_N), AEROBAT_WEIGHT(thrust_rate_Nps),
-    AEROBAT_WEIGHT(thrust_ddot_Nps2), AEROBAT_WEIGHT(moment_Nm)};
-#undef AEROBAT_WEIGHT
-
+/// The tuned entries of a law's table (control/controller_parameters.h), in table order.
+template <typename Parameter, std::size_t N>
+std::vector<TunedParameter> tuned_entries(const Parameter (&table)[N]) {
+  std::vector<TunedParameter> out;
+  for (const Parameter& p : table) {
+    if (p.tuned) out.push_back(tuned_entry(p));
+  }
+  return out;
+}
+const std::vector<TunedParameter> kTunedBackstepping = tuned_entries(control::kBacksteppingParameters);
+const std::vector<TunedParameter> kTunedLqr = tuned_entries(control::kLqrParameters);
 
 using io::g17;
 
@@ -95,8 +88,20 @@ constexpr int kGainsFileVersion = 2;  // 2: stop_reason (a file of version 1 has
 
 }  // namespace
 
+double TunedParameter::get(const Scenario& scenario) const {
+  return gain != nullptr ? gain->value(scenario.gains) : weight->value(scenario.lqr_weights);
+}
+
+void TunedParameter::set(Scenario& scenario, double v) const {
+  if (gain != nullptr) {
+    gain->set(scenario.gains, v);
+  } else {
+    weight->set(scenario.lqr_weights, v);
+  }
+}
+
 const std::vector<TunedParameter>& tuned_parameters(control::ControllerLaw law) {
-  return law == control::ControllerLaw::kLqr ? kLqrParameters : kBacksteppingParameters;
+  return law == control::ControllerLaw::kLqr ? kTunedLqr : kTunedBackstepping;
 }
 
 std::vector<double> parameter_values(const Scenario& scenario, control::ControllerLaw law) {
@@ -576,23 +581,26 @@ std::string as_written(double v) {
   return buffer;
 }
 
+/// The parameters of a law's table (control/controller_parameters.h), tuned or not, whose value in `p`
+/// differs from the struct's default, each as `prefix` + its key and its value, added to `set`.
+template <typename Parameter, std::size_t N, typename Parameters>
+void add_set_parameters(const Parameter (&table)[N], const Parameters& p, const std::string& prefix,
+                        std::vector<std::pair<std::string, std::string>>& set) {
+  const Parameters defaults{};
+  for (const Parameter& e : table) {
+    if (e.value(p) != e.value(defaults)) set.emplace_back(prefix + e.key, as_written(e.value(p)));
+  }
+}
+
 /// The scenario's parameters of `other` (the law a gains file switches away from) that differ from
 /// the defaults, each as its scenario key and value: what the switch would leave doing nothing.
 std::vector<std::pair<std::string, std::string>> set_parameters_of(control::ControllerLaw other,
                                                                     const Scenario& scenario) {
-  Scenario defaults;
-  defaults.gains = control::ControllerGains{};
-  defaults.lqr_weights = control::LqrWeights{};
   std::vector<std::pair<std::string, std::string>> set;
-  const std::string prefix = other == control::ControllerLaw::kLqr ? "controller.lqr." : "controller.";
-  for (const TunedParameter& p : tuned_parameters(other)) {
-    if (p.get(scenario) != p.get(defaults)) set.emplace_back(prefix + p.key, as_written(p.get(scenario)));
-  }
-  if (other == control::ControllerLaw::kBackstepping) {
-    const double gain = scenario.gains.angular_acceleration_gain;
-    if (gain != control::ControllerGains{}.angular_acceleration_gain) {
-      set.emplace_back("controller.angular_acceleration_gain", as_written(gain));
-    }
+  if (other == control::ControllerLaw::kLqr) {
+    add_set_parameters(control::kLqrParameters, scenario.lqr_weights, "controller.lqr.", set);
+  } else {
+    add_set_parameters(control::kBacksteppingParameters, scenario.gains, "controller.", set);
     if (scenario.moment_feedforward) set.emplace_back("controller.moment_feedforward", "true");
   }
   return set;

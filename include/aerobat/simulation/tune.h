@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aerobat/control/controller_parameters.h"
 #include "aerobat/simulation/parallel.h"
 #include "aerobat/simulation/scenario.h"
 
@@ -18,16 +19,22 @@ namespace aerobat::simulation {
 // --- The parameters ---------------------------------------------------------------------------------
 
 /// One tuned parameter: its key (the scenario's `controller` key, or `controller.lqr` key, and the gains
-/// file's) and where the scenario keeps it, in the key's unit.
+/// file's) and where the scenario keeps it, in the key's unit: an entry of its law's table
+/// (control/controller_parameters.h).
 struct TunedParameter {
   const char* key;
-  double (*get)(const Scenario&);
-  void (*set)(Scenario&, double);
+  const control::BacksteppingParameter* gain;  ///< the back-stepping gain, or null
+  const control::LqrParameter* weight;         ///< the LQR's maximum, or null
+  /// The scenario's value in the key's unit.
+  double get(const Scenario& scenario) const;
+  /// Sets the scenario's value from `v` in the key's unit.
+  void set(Scenario& scenario, double v) const;
 };
 
-/// The tuned parameters of a controller law, in the order of the search's vector: for the back-stepping
-/// controller the eight gains of ControllerGains but angular_acceleration_gain (a gain-margin test, 1 by
-/// design); for the LQR the eight Bryson maxima of LqrWeights (the attitude's as attitude_deg).
+/// The tuned parameters of a controller law, in the order of the search's vector: the entries of its
+/// table (control/controller_parameters.h) that are tuned. For the back-stepping controller the eight
+/// gains of ControllerGains but angular_acceleration_gain (a gain-margin test, 1 by design); for the
+/// LQR the eight Bryson maxima of LqrWeights (the attitude's as attitude_deg).
 const std::vector<TunedParameter>& tuned_parameters(control::ControllerLaw law);
 
 /// The values of the law's parameters in `scenario`, in table order.
