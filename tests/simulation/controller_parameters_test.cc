@@ -49,6 +49,26 @@ const TunedParameter* tuned(control::ControllerLaw law, const std::string& key) 
   return nullptr;
 }
 
+/// For a law's table: a scenario that sets an entry's key (`prefix` key: value `suffix`) holds the value,
+/// converted to the member's unit, in that member of the law's struct (`of` a scenario), and the
+/// struct's defaults in every other member.
+template <typename Parameter, std::size_t N, typename Of>
+void check_reader(const Parameter (&table)[N], const std::string& prefix, const std::string& suffix, Of of) {
+  const auto defaults = of(Scenario{});
+  for (std::size_t i = 0; i < N; ++i) {
+    const Parameter& e = table[i];
+    const double v = distinctive(i);
+    ASSERT_NE(e.value(defaults), v) << e.key;
+    const auto read = of(parse_scenario(scenario_text(prefix + e.key + ": " + std::to_string(v) + suffix), "a.yaml"));
+    EXPECT_EQ(read.*e.member, v * e.to_member) << e.key;
+    for (const Parameter& other : table) {
+      if (other.member != e.member) {
+        EXPECT_EQ(read.*other.member, defaults.*other.member) << e.key << " set " << other.key;
+      }
+    }
+  }
+}
+
 /// For a law's table: the tuner searches exactly its tuned entries, reads each from a scenario that sets
 /// its key (`prefix` key: value `suffix`) in the key's unit, writes it to its member (`of` a scenario:
 /// the law's struct), and the gains file names it.
@@ -107,38 +127,10 @@ TEST(ControllerParameters, EachTableHasOneEntryPerDoubleOfItsStructWithDistinctK
   check_distinct(control::kLqrParameters);
 }
 
-TEST(ControllerParameters, EveryBacksteppingGainAScenarioSetsReachesItsMemberAndNoOther) {
-  const control::ControllerGains defaults;
-  for (std::size_t i = 0; i < std::size(control::kBacksteppingParameters); ++i) {
-    const control::BacksteppingParameter& e = control::kBacksteppingParameters[i];
-    const double v = distinctive(i);
-    ASSERT_NE(e.value(defaults), v) << e.key;
-    const Scenario sc =
-        parse_scenario(scenario_text("controller: {" + std::string(e.key) + ": " + std::to_string(v) + "}\n"), "a.yaml");
-    EXPECT_EQ(sc.gains.*e.member, v * e.to_member) << e.key;
-    for (const control::BacksteppingParameter& other : control::kBacksteppingParameters) {
-      if (other.member != e.member) {
-        EXPECT_EQ(sc.gains.*other.member, defaults.*other.member) << e.key << " set " << other.key;
-      }
-    }
-  }
-}
-
-TEST(ControllerParameters, EveryLqrMaximumAScenarioSetsReachesItsMemberInItsUnitAndNoOther) {
-  const control::LqrWeights defaults;
-  for (std::size_t i = 0; i < std::size(control::kLqrParameters); ++i) {
-    const control::LqrParameter& e = control::kLqrParameters[i];
-    const double v = distinctive(i);
-    ASSERT_NE(e.value(defaults), v) << e.key;
-    const Scenario sc = parse_scenario(
-        scenario_text("controller: {law: lqr, lqr: {" + std::string(e.key) + ": " + std::to_string(v) + "}}\n"), "a.yaml");
-    EXPECT_EQ(sc.lqr_weights.*e.member, v * e.to_member) << e.key;
-    for (const control::LqrParameter& other : control::kLqrParameters) {
-      if (other.member != e.member) {
-        EXPECT_EQ(sc.lqr_weights.*other.member, defaults.*other.member) << e.key << " set " << other.key;
-      }
-    }
-  }
+TEST(ControllerParameters, EveryParameterAScenarioSetsReachesItsMemberInItsUnitAndNoOther) {
+  check_reader(control::kBacksteppingParameters, "controller: {", "}\n", [](const Scenario& s) { return s.gains; });
+  check_reader(control::kLqrParameters, "controller: {law: lqr, lqr: {", "}}\n",
+               [](const Scenario& s) { return s.lqr_weights; });
 }
 
 TEST(ControllerParameters, TheCampaignIdChangesWithEveryParameterOfTheFlownLaw) {
