@@ -265,23 +265,24 @@ struct Journal {
   std::ofstream out;
 };
 
-void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n, int budget) {
-  std::ifstream probe(journal.path);
-  if (!probe) return;  // a new journal
-  const std::string text = yaml::read_text_file(journal.path);
+}  // namespace
+
+TuneJournal parse_tune_journal(const std::string& text, const std::string& source, const std::string& inputs_id,
+                               std::size_t n, int budget) {
+  TuneJournal journal;
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  if (!std::getline(in, line)) return;  // empty: as new
+  if (!std::getline(in, line)) return journal;  // empty: as new
   ++number;
   if (line.rfind(kJournalFirstLine, 0) != 0) {
-    throw InputError(journal.path, number, "", "not an aerobat tune journal (its first line must be '" +
+    throw InputError(source, number, "", "not an aerobat tune journal (its first line must be '" +
                                                    std::string(kJournalFirstLine) + "...')",
                      line.substr(0, 60));
   }
   const std::string id = line.substr(std::strlen(kJournalFirstLine), 16);
   if (id != inputs_id) {
-    throw InputError(journal.path, number, "inputs",
+    throw InputError(source, number, "inputs",
                      "the journal is of another search (other scenarios, controller, budget, seed or version); this "
                      "search's inputs are " + inputs_id + ": give another --journal or remove this one",
                      id);
@@ -298,18 +299,18 @@ void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n,
     std::string word;
     while (fields >> word) {
       const std::optional<double> v = parse_hex_float(word);
-      if (!v) throw InputError(journal.path, number, "", "expected a hexadecimal float (as %a writes it)", word);
+      if (!v) throw InputError(source, number, "", "expected a hexadecimal float (as %a writes it)", word);
       values.push_back(*v);
     }
     if (values.size() != n + 1) {
-      throw InputError(journal.path, number, "", "expected " + std::to_string(n + 1) + " numbers (the log-gains and the cost)",
+      throw InputError(source, number, "", "expected " + std::to_string(n + 1) + " numbers (the log-gains and the cost)",
                        std::to_string(values.size()) + " numbers");
     }
     // The search never evaluates a point twice (SearchState::memory), so a point written twice is an
     // edited or merged journal; with two costs, which one a replay took would depend on the line order.
-    const auto [it, inserted] = journal.cached.emplace(key_of(values.data(), n), values[n]);
+    const auto [it, inserted] = journal.costs.emplace(key_of(values.data(), n), values[n]);
     if (!inserted && std::memcmp(&it->second, &values[n], sizeof(double)) != 0) {
-      throw InputError(journal.path, number, "",
+      throw InputError(source, number, "",
                        "holds this parameter vector twice with different costs (" + hex_float(it->second) +
                            " on an earlier line): delete the journal or give another --journal",
                        hex_float(values[n]));
@@ -317,9 +318,20 @@ void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n,
     journal.lines.push_back(entry);
   }
   if (static_cast<int>(journal.lines.size()) > budget + 1) {
-    throw InputError(journal.path, number, "", "holds more evaluations than the budget allows",
+    throw InputError(source, number, "", "holds more evaluations than the budget allows",
                      std::to_string(journal.lines.size()));
   }
+  return journal;
+}
+
+namespace {
+
+void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n, int budget) {
+  std::ifstream probe(journal.path);
+  if (!probe) return;  // a new journal
+  TuneJournal read = parse_tune_journal(yaml::read_text_file(journal.path), journal.path, inputs_id, n, budget);
+  journal.cached = std::move(read.costs);
+  journal.lines = std::move(read.lines);
 }
 
 struct SearchState {

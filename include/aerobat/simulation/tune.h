@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -148,6 +149,20 @@ const std::vector<std::string>& tune_stop_reasons();
 /// The fingerprint of everything that decides the search's path: law, budget, seed, the constants of
 /// the search and the cost, each training scenario's name and fingerprint, aerobat's version.
 std::string tune_inputs_id(const TuneProblem& problem, const TuneSpec& spec);
+
+/// A journal's evaluations as read back (docs/tuning.md, "The journal, and resuming").
+struct TuneJournal {
+  std::vector<std::string> lines;  ///< the evaluation lines, in order (a last line cut before its line end dropped)
+  /// Each parameter vector's cost: the log-gains' bit patterns (n of them) to the cost.
+  std::map<std::vector<std::uint64_t>, double> costs;
+};
+/// The text of a journal (tune's reader of --journal, from memory; source_name names it in messages).
+/// Empty text is a new journal (no lines). `n` is the number of parameters, `budget` the search's.
+/// @throws InputError naming source_name and the line: not a journal (first line), of other inputs than
+///         `inputs_id`, a line that is not n + 1 hexadecimal floats, a vector twice with different costs,
+///         more than budget + 1 evaluations.
+TuneJournal parse_tune_journal(const std::string& text, const std::string& source_name, const std::string& inputs_id,
+                               std::size_t n, int budget);
 
 /// Runs the search. With a journal path, every evaluation is appended to it as it is made (the
 /// parameters and cost as hexadecimal floats, exact); a journal already there is replayed first, so
