@@ -10,7 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 seconds="${1:-20}"
 dir="${2:-build-fuzz}"
-targets=(planform scenario coefficients flight_log runs_file cli_range section_table)
+targets=(planform scenario coefficients flight_log runs_file cli_range section_table tuned_gains tune_journal)
 
 cmake -S "$AEROBAT_ROOT" -B "$AEROBAT_ROOT/$dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \

@@ -16,7 +16,8 @@ target_link_libraries(aerobat_fuzz_parsers
 target_compile_definitions(aerobat_fuzz_parsers PRIVATE AEROBAT_VERSION="${PROJECT_VERSION}"
   AEROBAT_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}" AEROBAT_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}")
 
-set(AEROBAT_FUZZ_TARGETS planform scenario coefficients flight_log runs_file cli_range section_table)
+set(AEROBAT_FUZZ_TARGETS planform scenario coefficients flight_log runs_file cli_range section_table tuned_gains
+  tune_journal)
 foreach(target IN LISTS AEROBAT_FUZZ_TARGETS)
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_include_directories(${target}_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
