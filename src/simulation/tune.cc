@@ -3,6 +3,7 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -59,12 +60,32 @@ std::string hex_float(double v) {
 }
 
 /// A hexadecimal float as hex_float writes it (an optional '-', "0x", digits, exponent); nothing otherwise.
+/// The grammar is checked here, not left to std::from_chars: libstdc++ 12's reads a sign of its own
+/// ("0x-1p+0" as -1, so "-0x-1p+0" as +1) and an exponent of two signs ("0x1p+-1" as 0.5).
 std::optional<double> parse_hex_float(const std::string& text) {
   std::size_t at = 0;
   const bool negative = !text.empty() && text[0] == '-';
   if (negative) at = 1;
   if (text.compare(at, 2, "0x") != 0) return std::nullopt;
   at += 2;
+  {
+    // Hexadecimal digits, optionally '.' and more, then 'p', an optional sign and decimal digits.
+    std::size_t i = at;
+    auto digits = [&](bool hex) {
+      const std::size_t from = i;
+      while (i < text.size() && (hex ? std::isxdigit(static_cast<unsigned char>(text[i]))
+                                     : std::isdigit(static_cast<unsigned char>(text[i])))) {
+        ++i;
+      }
+      return i > from;
+    };
+    if (!digits(true)) return std::nullopt;
+    if (i < text.size() && text[i] == '.' && (++i, !digits(true))) return std::nullopt;
+    if (i == text.size() || text[i] != 'p') return std::nullopt;
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digits(false) || i != text.size()) return std::nullopt;
+  }
   double v = 0.0;
   const char* first = text.data() + at;
   const char* last = text.data() + text.size();

@@ -365,6 +365,44 @@ TEST_F(Tune, AJournalWithOnePointAtTwoCostsIsRefused) {
   }
 }
 
+/// A journal of one evaluation line: eight log-gains (the first `first`, the others zero) and a cost.
+std::string journal_with_first_number(const std::string& first) {
+  std::string text = "# aerobat tune journal: inputs=0123456789abcdef; law=backstepping; budget=60; parameters=8\n";
+  text += first;
+  for (int i = 1; i < 8; ++i) text += " 0x0p+0";
+  return text + " 0x1.8p+3\n";
+}
+
+// Found by tune_journal_fuzz (tests/fuzz/corpus/tune_journal/defect_exponent_two_signs.journal): libstdc++'s
+// std::from_chars reads a sign after "0x" and an exponent of two signs, so "-0x-1p+0" read as +1 and
+// "0x1p+-1" as 0.5. A number is what %a writes or the line is refused.
+TEST_F(Tune, AJournalNumberWithASecondSignIsRefused) {
+  const std::string id = "0123456789abcdef";
+  for (const char* word : {"-0x-1p+0", "0x-1p+0", "0x1p+-1", "0x1p-+1", "0x0p+-0", "0x1", "0x1.p+0", "0xp+0",
+                          "0x1p+", "0x1p+0x", "0x+1p+0", "0x1P+0"}) {
+    try {
+      parse_tune_journal(journal_with_first_number(word), "j.journal", id, 8, 60);
+      ADD_FAILURE() << word << " was read as a number";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 2) << word;
+      EXPECT_EQ(e.value(), word);
+      EXPECT_NE(std::string(e.what()).find("expected a hexadecimal float"), std::string::npos) << e.what();
+    }
+  }
+  // What %a writes is read exactly, the sign as written.
+  for (const double x : {-1.0, 0.5, -0.0, 0x1.62e42fefa39efp-1, -0x1.fffffffffffffp+1023, 0x0.0000000000001p-1022}) {
+    char word[40];
+    std::snprintf(word, sizeof word, "%a", x);
+    const TuneJournal j = parse_tune_journal(journal_with_first_number(word), "j.journal", id, 8, 60);
+    ASSERT_EQ(j.lines.size(), 1u) << word;
+    ASSERT_EQ(j.costs.size(), 1u) << word;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &x, sizeof x);
+    EXPECT_EQ(j.costs.begin()->first[0], bits) << word;
+    EXPECT_EQ(j.costs.begin()->second, 12.0) << word;
+  }
+}
+
 TEST_F(Tune, GainsOfOneLawOverAScenarioSettingTheOthersParametersAreRefused) {
   TunedGains lqr;
   lqr.law = control::ControllerLaw::kLqr;
