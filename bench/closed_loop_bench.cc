@@ -28,8 +28,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +45,7 @@
 #include "aerobat/geometry/planform.h"
 #include "aerobat/simulation/closed_loop.h"
 #include "aerobat/simulation/scenario.h"
+#include "closed_loop_timing.h"
 
 namespace {
 
@@ -135,12 +134,6 @@ struct Loop {
   ctl::BacksteppingController controller;
 };
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 void BM_ClosedLoopFourPointHover(benchmark::State& state) {
   const bool finite_section = state.range(0) == 1;
   const sim::Scenario sc = four_point_hover(finite_section);
@@ -191,23 +184,7 @@ void BM_ClosedLoopOnly(benchmark::State& state) {
       return;
     }
   }
-  double simulated_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
-  sim::ClosedLoopResult last;
-  for (auto _ : state) {
-    state.PauseTiming();
-    ctl::BacksteppingController controller(loop.controller);
-    sim::Estimator estimator(sc.noise);
-    state.ResumeTiming();
-    const auto wall0 = std::chrono::steady_clock::now();
-    const double cpu0 = thread_cpu_s();
-    last = sim::run_closed_loop(loop.plant, controller, *sc.trajectory, estimator, sc.options, {});
-    cpu_s += thread_cpu_s() - cpu0;
-    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    simulated_s += static_cast<double>(last.steps) * sc.options.dt_s;
-  }
-  state.counters["rtf"] = simulated_s / wall_s;
-  state.counters["rtf_cpu"] = simulated_s / cpu_s;
-  state.counters["sim_s"] = static_cast<double>(last.steps) * sc.options.dt_s;
+  const sim::ClosedLoopResult last = aerobat::bench::time_closed_loop(state, loop.plant, loop.controller, sc);
   if (!last.completed()) {
     char note[96];
     std::snprintf(note, sizeof note, " %s at t=%.3f s (rtf over the simulated time until then)",
