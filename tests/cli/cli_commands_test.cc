@@ -3,7 +3,6 @@
 // directory (/tmp/aerobat-cli-commands-<pid>-XXXXXX), checking the exit status, the printed values
 // against the library's and against hand-derived answers, the files written, and one bad input each.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -19,12 +18,14 @@
 #include "aerobat/identification/identify.h"
 #include "aerobat/aero/coefficients_file.h"
 #include "aerobat/simulation/scenario.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 namespace aerobat {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
 using testing::lines_of;
 using testing::read_text;
 using testing::source_path;
@@ -55,11 +56,6 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
   return rows;
 }
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
 /// A fresh directory per test and process: two runs of the suite on one machine never share one.
 class CliCommand : public ::testing::Test {
  protected:
@@ -75,22 +71,7 @@ class CliCommand : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   /// Runs the built CLI with `args`; standard output and error are captured in files of the directory.
-  CliRun run(const std::vector<std::string>& args) const {
-    auto quoted = [](const std::string& s) {
-      std::string q = "'";
-      for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    };
-    std::string command = quoted(AEROBAT_CLI_PATH);
-    for (const std::string& a : args) command += " " + quoted(a);
-    command += " > " + quoted(path("stdout.txt")) + " 2> " + quoted(path("stderr.txt"));
-    const int status = std::system(command.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_text(path("stdout.txt"));
-    r.err = read_text(path("stderr.txt"));
-    return r;
-  }
+  CliRun run(const std::vector<std::string>& args) const { return testing::run_cli(dir_, args); }
 
   /// The bad-input contract (style.md): a non-zero exit, one line on standard error naming the field
   /// and the value, and no output file.

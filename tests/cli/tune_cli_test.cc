@@ -1,6 +1,5 @@
 // `aerobat tune` end to end (docs/tuning.md), and --gains on simulate, compare and montecarlo.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,20 +10,17 @@
 #include <sstream>
 
 #include "aerobat/simulation/tune.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 namespace aerobat {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
 using testing::lines_of;
 using testing::read_text;
 using testing::source_path;
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
 
 /// A tiny hover step: 1 s at 2 ms steps.
 std::string tiny_hover(const std::string& name) {
@@ -81,22 +77,7 @@ class TuneCli : public ::testing::Test {
     fs::remove_all(dir_, ignored);
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  CliRun run(const std::vector<std::string>& args) const {
-    auto quoted = [](const std::string& s) {
-      std::string q = "'";
-      for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    };
-    std::string command = quoted(AEROBAT_CLI_PATH);
-    for (const std::string& a : args) command += " " + quoted(a);
-    command += " > " + quoted(path("stdout.txt")) + " 2> " + quoted(path("stderr.txt"));
-    const int status = std::system(command.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_text(path("stdout.txt"));
-    r.err = read_text(path("stderr.txt"));
-    return r;
-  }
+  CliRun run(const std::vector<std::string>& args) const { return testing::run_cli(dir_, args); }
   /// A non-zero exit, one line naming `needle` (plus the usage hint of a usage error), no output.
   void expect_one_line_error(const CliRun& r, const std::string& needle, const std::string& output) const {
     EXPECT_NE(r.code, 0) << r.out << r.err;
