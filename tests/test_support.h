@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aerobat/aero/coefficients.h"
+#include "aerobat/control/force_model.h"
 #include "aerobat/geometry/planform.h"
 
 namespace aerobat::testing {
@@ -28,6 +29,14 @@ inline const geometry::Planform& nexus() {
 inline const aero::AerodynamicConstants& nexus_constants() {
   static const aero::AerodynamicConstants constants = aero::compute_constants(nexus());
   return constants;
+}
+
+/// The controller's force model of the Nexus (its simple-model constants, air density, propeller disc
+/// and mass), built once per test binary.
+inline const control::ForceModel& nexus_force_model() {
+  static const control::ForceModel model{nexus_constants().simple, nexus().air_density_kg_m3,
+                                         nexus().propeller->disc_area_m2(), nexus().mass->mass_kg};
+  return model;
 }
 
 /// True if `dir` holds no temporary directory of the report `name` (.<name>.partial, .<name>.partial-<pid>).

@@ -12,15 +12,7 @@
 namespace aerobat::control {
 namespace {
 
-using testing::nexus;
-
-const ForceModel& model() {
-  static const ForceModel m = [] {
-    const aero::AerodynamicConstants c = aero::compute_constants(nexus());
-    return ForceModel{c.simple, nexus().air_density_kg_m3, nexus().propeller->disc_area_m2(), nexus().mass->mass_kg};
-  }();
-  return m;
-}
+const ForceModel& model() { return testing::nexus_force_model(); }
 
 /// A smooth path of look-up inputs with analytic derivatives: a climbing turn that slows down.
 LookupRequest request_at(double t) {

@@ -15,15 +15,7 @@
 namespace aerobat::control {
 namespace {
 
-using testing::nexus;
-
-const ForceModel& model() {
-  static const ForceModel m = [] {
-    const aero::AerodynamicConstants c = aero::compute_constants(nexus());
-    return ForceModel{c.simple, nexus().air_density_kg_m3, nexus().propeller->disc_area_m2(), nexus().mass->mass_kg};
-  }();
-  return m;
-}
+const ForceModel& model() { return testing::nexus_force_model(); }
 
 double weight_N() { return model().mass_kg * dynamics::kStandardGravity_mps2; }
 
