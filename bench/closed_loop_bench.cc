@@ -146,16 +146,7 @@ void BM_ClosedLoopFourPointHover(benchmark::State& state) {
       return;
     }
   }
-  double simulated_s = 0.0, wall_s = 0.0;
-  sim::RunSummary last;
-  for (auto _ : state) {
-    last = sim::run_scenario(sc, nullptr);
-    state.SetIterationTime(last.wall_time_s);
-    simulated_s += static_cast<double>(last.result.steps) * sc.options.dt_s;
-    wall_s += last.wall_time_s;
-  }
-  state.counters["rtf"] = simulated_s / wall_s;
-  state.counters["sim_s"] = static_cast<double>(last.result.steps) * sc.options.dt_s;
+  const sim::RunSummary last = aerobat::bench::time_run_scenario(state, sc);
   if (!last.result.completed()) {
     char note[96];
     std::snprintf(note, sizeof note, " %s at t=%.3f s (rtf over the simulated time until then)",

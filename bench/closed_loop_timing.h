@@ -1,5 +1,6 @@
-// The thread-CPU measurement of simulation::run_closed_loop alone, shared by closed_loop_bench.cc
-// (ClosedLoopOnly) and lookup_bench.cc (ClosedLoopClosestOnly), so that both time the loop the same way.
+// The closed-loop timings shared by closed_loop_bench.cc and lookup_bench.cc, so that both time the loop
+// the same way: run_scenario's own wall time of its loop (ClosedLoopFourPointHover, ClosedLoopClosest)
+// and the thread-CPU measurement of simulation::run_closed_loop alone (ClosedLoopOnly, ClosedLoopClosestOnly).
 // Not a *_bench.cc: bench/CMakeLists.txt makes no executable of it.
 #pragma once
 
@@ -14,6 +15,23 @@
 #include "aerobat/simulation/scenario.h"
 
 namespace aerobat::bench {
+
+/// Each iteration runs run_scenario without a log and reports its own wall time of the loop (manual
+/// timing: the set-up before the loop is not in `Time`). Sets the counters `rtf` (simulated seconds per
+/// wall second of the loop) and `sim_s` (the last run's simulated time); returns the last run's summary.
+inline simulation::RunSummary time_run_scenario(benchmark::State& state, const simulation::Scenario& sc) {
+  double simulated_s = 0.0, wall_s = 0.0;
+  simulation::RunSummary last;
+  for (auto _ : state) {
+    last = simulation::run_scenario(sc, nullptr);
+    state.SetIterationTime(last.wall_time_s);
+    simulated_s += static_cast<double>(last.result.steps) * sc.options.dt_s;
+    wall_s += last.wall_time_s;
+  }
+  state.counters["rtf"] = simulated_s / wall_s;
+  state.counters["sim_s"] = static_cast<double>(last.result.steps) * sc.options.dt_s;
+  return last;
+}
 
 /// This thread's CPU time [s] (CLOCK_THREAD_CPUTIME_ID): another process on the same core does not change it.
 inline double thread_cpu_s() {

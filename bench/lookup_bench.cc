@@ -127,16 +127,7 @@ sim::Scenario closed_loop_case(long which) {
 
 void BM_ClosedLoopClosest(benchmark::State& state) {
   const sim::Scenario sc = closed_loop_case(state.range(0));
-  double simulated_s = 0.0, wall_s = 0.0;
-  sim::RunSummary last;
-  for (auto _ : state) {
-    last = sim::run_scenario(sc, nullptr);
-    state.SetIterationTime(last.wall_time_s);
-    simulated_s += static_cast<double>(last.result.steps) * sc.options.dt_s;
-    wall_s += last.wall_time_s;
-  }
-  state.counters["rtf"] = simulated_s / wall_s;
-  state.counters["sim_s"] = static_cast<double>(last.result.steps) * sc.options.dt_s;
+  const sim::RunSummary last = aerobat::bench::time_run_scenario(state, sc);
   std::string label = state.range(0) == 0 ? "four_point_hover, closest" : "hover_move_hover, closest";
   if (!last.result.completed()) label += " (not completed: " + last.result.reason + ")";
   state.SetLabel(label);
