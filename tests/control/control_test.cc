@@ -7,6 +7,7 @@
 #include "aerobat/control/lookup.h"
 #include "aerobat/error.h"
 #include "aerobat/simulation/scenario.h"
+#include "lookup_requests.h"
 #include "test_support.h"
 
 namespace aerobat::control {
@@ -16,18 +17,10 @@ const ForceModel& model() { return testing::nexus_force_model(); }
 
 /// A smooth path of look-up inputs with analytic derivatives: a climbing turn that slows down.
 LookupRequest request_at(double t) {
-  const double m = model().mass_kg, g = dynamics::kStandardGravity_mps2;
-  LookupRequest r;
   const Eigen::Vector3d u(3.0 + 0.5 * std::sin(t), 1.0 + 0.3 * t, -0.2 * std::cos(t));
   const Eigen::Vector3d u1(0.5 * std::cos(t), 0.3, 0.2 * std::sin(t));
   const Eigen::Vector3d u2(-0.5 * std::sin(t), 0.0, 0.2 * std::cos(t));
-  const Eigen::Vector3d a(0.8 * std::cos(2 * t), 0.5 * std::sin(t), -0.3 + 0.1 * t);
-  const Eigen::Vector3d a1(-1.6 * std::sin(2 * t), 0.5 * std::cos(t), 0.1);
-  const Eigen::Vector3d a2(-3.2 * std::cos(2 * t), -0.5 * std::sin(t), 0.0);
-  r.force_I_N = {m * (a - Eigen::Vector3d(0, 0, g)), m * a1, m * a2};
-  r.velocity_I_mps = {u, u1, u2};
-  r.beta_rad = {0.3 + 0.2 * t, 0.2, 0.0};
-  return r;
+  return testing::turning_climb_request(t, u, u1, u2);
 }
 
 void expect_lookup_derivatives_match_finite_differences(const std::string& rule_name) {

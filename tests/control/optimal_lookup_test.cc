@@ -10,6 +10,7 @@
 #include "aerobat/control/optimal_lookup.h"
 #include "aerobat/math/so3.h"
 #include "aerobat/simulation/scenario.h"
+#include "lookup_requests.h"
 #include "test_support.h"
 
 namespace aerobat::control {
@@ -22,18 +23,10 @@ double weight_N() { return model().mass_kg * dynamics::kStandardGravity_mps2; }
 /// A smooth path of requests with analytic derivatives: the velocity u(t) = u0 + u1 sin(t) + (0, 0.3 t, 0)
 /// scaled by `speed`, a desired acceleration that turns and climbs, and a heading that turns.
 LookupRequest path_at(double t, double speed) {
-  const double m = model().mass_kg, g = dynamics::kStandardGravity_mps2;
-  LookupRequest r;
   const Eigen::Vector3d u = speed * Eigen::Vector3d(1.0 + 0.15 * std::sin(t), 0.3 + 0.1 * t, -0.1 * std::cos(t));
   const Eigen::Vector3d u1 = speed * Eigen::Vector3d(0.15 * std::cos(t), 0.1, 0.1 * std::sin(t));
   const Eigen::Vector3d u2 = speed * Eigen::Vector3d(-0.15 * std::sin(t), 0.0, 0.1 * std::cos(t));
-  const Eigen::Vector3d a(0.8 * std::cos(2 * t), 0.5 * std::sin(t), -0.3 + 0.1 * t);
-  const Eigen::Vector3d a1(-1.6 * std::sin(2 * t), 0.5 * std::cos(t), 0.1);
-  const Eigen::Vector3d a2(-3.2 * std::cos(2 * t), -0.5 * std::sin(t), 0.0);
-  r.force_I_N = {m * (a - Eigen::Vector3d(0, 0, g)), m * a1, m * a2};
-  r.velocity_I_mps = {u, u1, u2};
-  r.beta_rad = {0.3 + 0.2 * t, 0.2, 0.0};
-  return r;
+  return testing::turning_climb_request(t, u, u1, u2);
 }
 
 /// The force balance's residual of a result [N].
