@@ -3,6 +3,7 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -49,12 +50,32 @@ std::string hex_float(double v) {
 }
 
 /// A hexadecimal float as hex_float writes it (an optional '-', "0x", digits, exponent); nothing otherwise.
+/// The grammar is checked here, not left to std::from_chars: libstdc++ 12's reads a sign of its own
+/// ("0x-1p+0" as -1, so "-0x-1p+0" as +1) and an exponent of two signs ("0x1p+-1" as 0.5).
 std::optional<double> parse_hex_float(const std::string& text) {
   std::size_t at = 0;
   const bool negative = !text.empty() && text[0] == '-';
   if (negative) at = 1;
   if (text.compare(at, 2, "0x") != 0) return std::nullopt;
   at += 2;
+  {
+    // Hexadecimal digits, optionally '.' and more, then 'p', an optional sign and decimal digits.
+    std::size_t i = at;
+    auto digits = [&](bool hex) {
+      const std::size_t from = i;
+      while (i < text.size() && (hex ? std::isxdigit(static_cast<unsigned char>(text[i]))
+                                     : std::isdigit(static_cast<unsigned char>(text[i])))) {
+        ++i;
+      }
+      return i > from;
+    };
+    if (!digits(true)) return std::nullopt;
+    if (i < text.size() && text[i] == '.' && (++i, !digits(true))) return std::nullopt;
+    if (i == text.size() || text[i] != 'p') return std::nullopt;
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digits(false) || i != text.size()) return std::nullopt;
+  }
   double v = 0.0;
   const char* first = text.data() + at;
   const char* last = text.data() + text.size();
@@ -267,23 +288,24 @@ struct Journal {
   std::ofstream out;
 };
 
-void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n, int budget) {
-  std::ifstream probe(journal.path);
-  if (!probe) return;  // a new journal
-  const std::string text = yaml::read_text_file(journal.path);
+}  // namespace
+
+TuneJournal parse_tune_journal(const std::string& text, const std::string& source, const std::string& inputs_id,
+                               std::size_t n, int budget) {
+  TuneJournal journal;
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  if (!std::getline(in, line)) return;  // empty: as new
+  if (!std::getline(in, line)) return journal;  // empty: as new
   ++number;
   if (line.rfind(kJournalFirstLine, 0) != 0) {
-    throw InputError(journal.path, number, "", "not an aerobat tune journal (its first line must be '" +
+    throw InputError(source, number, "", "not an aerobat tune journal (its first line must be '" +
                                                    std::string(kJournalFirstLine) + "...')",
                      line.substr(0, 60));
   }
   const std::string id = line.substr(std::strlen(kJournalFirstLine), 16);
   if (id != inputs_id) {
-    throw InputError(journal.path, number, "inputs",
+    throw InputError(source, number, "inputs",
                      "the journal is of another search (other scenarios, controller, budget, seed or version); this "
                      "search's inputs are " + inputs_id + ": give another --journal or remove this one",
                      id);
@@ -300,18 +322,18 @@ void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n,
     std::string word;
     while (fields >> word) {
       const std::optional<double> v = parse_hex_float(word);
-      if (!v) throw InputError(journal.path, number, "", "expected a hexadecimal float (as %a writes it)", word);
+      if (!v) throw InputError(source, number, "", "expected a hexadecimal float (as %a writes it)", word);
       values.push_back(*v);
     }
     if (values.size() != n + 1) {
-      throw InputError(journal.path, number, "", "expected " + std::to_string(n + 1) + " numbers (the log-gains and the cost)",
+      throw InputError(source, number, "", "expected " + std::to_string(n + 1) + " numbers (the log-gains and the cost)",
                        std::to_string(values.size()) + " numbers");
     }
     // The search never evaluates a point twice (SearchState::memory), so a point written twice is an
     // edited or merged journal; with two costs, which one a replay took would depend on the line order.
-    const auto [it, inserted] = journal.cached.emplace(key_of(values.data(), n), values[n]);
+    const auto [it, inserted] = journal.costs.emplace(key_of(values.data(), n), values[n]);
     if (!inserted && std::memcmp(&it->second, &values[n], sizeof(double)) != 0) {
-      throw InputError(journal.path, number, "",
+      throw InputError(source, number, "",
                        "holds this parameter vector twice with different costs (" + hex_float(it->second) +
                            " on an earlier line): delete the journal or give another --journal",
                        hex_float(values[n]));
@@ -319,9 +341,20 @@ void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n,
     journal.lines.push_back(entry);
   }
   if (static_cast<int>(journal.lines.size()) > budget + 1) {
-    throw InputError(journal.path, number, "", "holds more evaluations than the budget allows",
+    throw InputError(source, number, "", "holds more evaluations than the budget allows",
                      std::to_string(journal.lines.size()));
   }
+  return journal;
+}
+
+namespace {
+
+void read_journal(Journal& journal, const std::string& inputs_id, std::size_t n, int budget) {
+  std::ifstream probe(journal.path);
+  if (!probe) return;  // a new journal
+  TuneJournal read = parse_tune_journal(yaml::read_text_file(journal.path), journal.path, inputs_id, n, budget);
+  journal.cached = std::move(read.costs);
+  journal.lines = std::move(read.lines);
 }
 
 struct SearchState {
