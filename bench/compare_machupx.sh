@@ -10,6 +10,9 @@
 # usuaero/AirfoilDatabase (`git archive HEAD machupX | tar x` and the same for airfoil_db) and stubs/stl.py
 # containing `mesh = None`; numpy, scipy and matplotlib are Debian's python3-numpy, python3-scipy and
 # python3-matplotlib. Defaults: 5 pairs, 80 stations (MachUpX: 40 horseshoes per semispan), build/.
+# The peer builds its scene once and sets each angle's state, as a MachUpX user sweeps
+# (tools/cross_check/machupx_sweep.py); MACHUPX_SCENE_PER_ANGLE=1 in the environment rebuilds it at
+# every angle, as the script did before 2026-12-21's third pass (docs/performance.md), 3.6x slower.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 pairs="${1:-5}"
@@ -22,7 +25,8 @@ aerobat="$root/$build/aerobat"
 
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>"$scratch/stderr"; t1=$(date +%s.%N); echo "$t1 - $t0" | bc -l; }
+# Bash's own clock (no process of its own on either side of the command, as `date` would be).
+seconds() { local t0 t1; t0=$EPOCHREALTIME; "$@" >/dev/null 2>"$scratch/stderr"; t1=$EPOCHREALTIME; echo "$t1 - $t0" | bc -l; }
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
 : >"$scratch/aerobat.txt"

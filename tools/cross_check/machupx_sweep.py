@@ -6,6 +6,11 @@
 # no drag or moment, at alpha = START:STOP:STEP deg with MachUpX's nonlinear solver (its defaults) and N horseshoes per
 # semispan (aerobat's 80 stations over the span are N = 40). Arguments: [N] [START STOP STEP].
 # Prints alpha_deg,CL,converged per angle and, on stderr, how many angles failed.
+#
+# The scene and its aircraft are built once and each angle is set with Scene.set_aircraft_state, as a
+# MachUpX user sweeps: building the aircraft integrates its geometry (scipy quad, some 0.15 s a build),
+# which is no part of solving an angle. MACHUPX_SCENE_PER_ANGLE=1 builds a new scene for every angle
+# instead, which is how this script ran for docs/performance.md's issue-19 first and second passes.
 import math
 import os
 import sys
@@ -31,14 +36,26 @@ airplane = {
                        "airfoil": "flat", "grid": {"N": N}}},
 }
 
-failed = 0
-print("alpha_deg,CL,converged")
-count = int(round((stop - start) / step)) + 1
-for i in range(count):
-    alpha = start + i * step
+per_angle = os.environ.get("MACHUPX_SCENE_PER_ANGLE", "0") == "1"
+
+
+def new_scene(alpha):
     # MachUpX's own solver defaults (convergence 1e-10, relaxation 1, at most 100 iterations).
     scene = MX.Scene({"solver": {"type": "nonlinear"}, "units": "SI", "scene": {}})
     scene.add_aircraft("plane", airplane, state={"velocity": 10.0, "alpha": alpha, "beta": 0.0})
+    return scene
+
+
+failed = 0
+print("alpha_deg,CL,converged")
+count = int(round((stop - start) / step)) + 1
+scene = None if per_angle else new_scene(start)
+for i in range(count):
+    alpha = start + i * step
+    if per_angle:
+        scene = new_scene(alpha)
+    else:
+        scene.set_aircraft_state(state={"velocity": 10.0, "alpha": alpha, "beta": 0.0}, aircraft="plane")
     try:
         fm = scene.solve_forces(dimensional=False, non_dimensional=True, verbose=False)
         CL = fm["plane"]["total"]["CL"]
@@ -47,4 +64,5 @@ for i in range(count):
         CL, ok = float("nan"), False
     failed += not ok
     print(f"{alpha:g},{CL:.10g},{int(ok)}")
-print(f"machupx_sweep: {failed} of {count} angles failed (N = {N} per semispan)", file=sys.stderr)
+mode = "a new scene per angle" if per_angle else "one scene"
+print(f"machupx_sweep: {failed} of {count} angles failed (N = {N} per semispan, {mode})", file=sys.stderr)
