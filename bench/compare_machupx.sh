@@ -12,8 +12,9 @@
 # python3-matplotlib. Defaults: 5 pairs, 80 stations (MachUpX: 40 horseshoes per semispan), build/.
 # The peer builds its scene once and sets each angle's state, as a MachUpX user sweeps
 # (tools/cross_check/machupx_sweep.py); MACHUPX_SCENE_PER_ANGLE=1 in the environment rebuilds it at
-# every angle, as the script did before 2026-12-21's third pass (docs/performance.md), 3.6x slower.
+# every angle, as the script did before 2026-12-21's third pass (docs/performance.md), 2.5x slower.
 set -euo pipefail
+export LC_ALL=C  # EPOCHREALTIME's and printf's decimal point is the locale's; bc reads only '.'
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 pairs="${1:-5}"
 stations="${2:-80}"

@@ -96,7 +96,9 @@ void BM_SweepNewton(benchmark::State& state) {
   options.stations = static_cast<int>(state.range(0));
   run_sweep(state, options);
 }
-BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
+// The sweep's regularised continuation runs on a thread of its own (src/aero/sweep.cc): the CPU column
+// counts the whole process's CPU time, as it did when the sweep was one thread, not the main thread's.
+BENCHMARK(BM_SweepNewton)->Arg(40)->Arg(80)->Arg(200)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_SweepNewtonBare(benchmark::State& state) {
   aerobat::aero::SweepOptions options;
@@ -167,6 +169,7 @@ void BM_SweepPath(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepPath)
     ->ArgsProduct({{160, 240, 320, 400, 480, 640, 800}, {0, 1}, {0, 1}, {9, 90}})
+    ->MeasureProcessCPUTime()  // the regularised continuation's thread too, as for BM_SweepNewton
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

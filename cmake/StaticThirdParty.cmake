@@ -168,8 +168,10 @@ function(aerobat_link_third_party_statically executable)
   # The C++ runtime too (GCC's runtime library exception allows it): resolving the executable's calls
   # into the shared libstdc++ was about a third of the instructions of `aerobat --help`, in the dynamic
   # loader's symbol look-ups. Safe because none of the shared objects left (NLopt, METIS, libunwind,
-  # OpenMP, libm, libc) needs libstdc++ or libgcc_s, so the process holds one copy of each runtime;
-  # tests/install_test.sh checks that with ldd.
+  # OpenMP, libm, libc) needs libstdc++ or libgcc_s, so the process holds one copy of the C++ runtime;
+  # tests/install_test.sh checks both with objdump and ldd. Exceptions unwind as before: the
+  # executable's _Unwind_* calls bind to the shared libunwind (glog's), which they did through the
+  # shared libstdc++ too.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_link_options(${executable} PRIVATE -static-libstdc++ -static-libgcc)
   endif()

@@ -30,6 +30,13 @@ for runtime in libstdc++.so.6 libgcc_s.so.1; do
     echo "install_test: FAIL: bin/aerobat has its own $runtime but a shared object loads the shared one" >&2; exit 1
   fi
 done
+# And a GCC build configured to link it statically did (the option is on by default, off in the sanitizer build).
+compiler="$(readlink -f "$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_dir/CMakeCache.txt")")"
+if grep -q '^AEROBAT_STATIC_THIRD_PARTY:BOOL=ON$' "$build_dir/CMakeCache.txt" &&
+   ! grep -Eq '^(AEROBAT_SANITIZE|AEROBAT_FUZZ|BUILD_SHARED_LIBS):BOOL=ON$' "$build_dir/CMakeCache.txt" &&
+   [[ "$(basename "$compiler")" == *g++* ]] && grep -qx 'libstdc++.so.6' <<<"$needed"; then
+  echo "install_test: FAIL: bin/aerobat needs the shared libstdc++ although AEROBAT_STATIC_THIRD_PARTY is on" >&2; exit 1
+fi
 test -f "$prefix/lib/cmake/aerobat/aerobatConfig.cmake"
 test -f "$prefix/lib/cmake/aerobat/aerobatConfigVersion.cmake"
 test -f "$prefix/share/aerobat/viewer/node_modules/three/build/three.module.min.js"

@@ -8,7 +8,7 @@
 # Prints alpha_deg,CL,converged per angle and, on stderr, how many angles failed.
 #
 # The scene and its aircraft are built once and each angle is set with Scene.set_aircraft_state, as a
-# MachUpX user sweeps: building the aircraft integrates its geometry (scipy quad, some 0.15 s a build),
+# MachUpX user sweeps: building the aircraft integrates its geometry (scipy quad, about 0.05 s a build),
 # which is no part of solving an angle. solve_forces starts every angle from MachUpX's linear solution
 # at that angle (its default initial_guess), not from the previous answer. MACHUPX_SCENE_PER_ANGLE=1 builds a new scene for every angle
 # instead, which is how this script ran for docs/performance.md's issue-19 first and second passes.

@@ -66,7 +66,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   app.set_version_flag("--version", std::string("aerobat ") + AEROBAT_VERSION);
   const std::vector<std::unique_ptr<Command>> commands = all_commands();
   // A command line that names its command builds that command's options alone: building all fifteen
-  // commands' options was 2 of the 4.5 million instructions of a process's start-up (CLI11 checks each
+  // commands' options was 2.7 of the 4.5 million instructions of a process's start-up (CLI11 checks each
   // new option's names against those before it). Without a command name first (--help, --version, an
   // option, nothing) every command is built, for the help's list and CLI11's own messages.
   const bool named = !args.empty() && std::any_of(commands.begin(), commands.end(), [&](const auto& c) {
@@ -76,7 +76,11 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   for (const std::unique_ptr<Command>& c : commands) {
     if (named && args[0] != c->name()) continue;
     CLI::App* sub = c->add_to(app);
-    AEROBAT_ASSERT(sub->get_name() == c->name(), "the command table names a command other than the one it adds");
+    if (sub->get_name() != c->name()) {  // a table out of step with its commands (CommandTable tests it)
+      err << "aerobat: internal error (please report): the command table's '" << c->name() << "' adds '"
+          << sub->get_name() << "'\n";
+      return 3;
+    }
     subcommands.emplace_back(sub, c.get());
   }
 
